@@ -1,0 +1,40 @@
+"""Error types raised by ikteach.
+
+Every problem with a user's file is an :class:`IKFileError` whose message names the file, the
+line and what is wrong, e.g. ``walk.amc:12: bone 'lfemr' is not in the skeleton``.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+
+class IKTeachError(Exception):
+    """Base class of all ikteach errors."""
+
+
+class IKFileError(IKTeachError, ValueError):
+    """A motion-capture file (ASF, AMC, BVH) could not be read.
+
+    Attributes: ``path`` (the file, or ``"<string>"``), ``line`` (1-based, or ``None`` when the
+    problem is the whole file) and ``problem`` (what is wrong, in words).
+    """
+
+    def __init__(self, path: str | Path | None, line: int | None, problem: str) -> None:
+        self.path = str(path) if path is not None else "<string>"
+        self.line = line
+        self.problem = problem
+        where = f"{self.path}:{line}" if line is not None else self.path
+        super().__init__(f"{where}: {problem}")
+
+
+class BoneNameError(IKTeachError, KeyError):
+    """A bone name that the skeleton does not have; the message lists the valid names."""
+
+    def __init__(self, name: str, valid: list[str]) -> None:
+        self.name = name
+        self.valid = list(valid)
+        super().__init__(name)
+
+    def __str__(self) -> str:
+        return f"no bone named {self.name!r}; valid bones: {', '.join(self.valid)}"
