@@ -9,7 +9,7 @@ from .asf import load_asf, save_asf
 from .builders import planar_arm, serial_chain
 from .bundled import default_paths, load_default
 from .bvh import load_bvh, save_bvh
-from .errors import BoneNameError, IKFileError, IKTeachError
+from .errors import BoneNameError, FrameIndexError, IKFileError, IKTeachError
 from .fk import FKResult, forward_kinematics
 from .rotation import Rx, Ry, Rz
 from .skeleton import Bone, Motion, Pose, Skeleton
@@ -17,7 +17,7 @@ from .skeleton import Bone, Motion, Pose, Skeleton
 __version__ = "0.1.0"
 
 __all__ = [
-    "Bone", "BoneNameError", "FKResult", "IKFileError", "IKTeachError", "Motion", "Pose", "Rx", "Ry",
-    "Rz", "Skeleton", "default_paths", "forward_kinematics", "load_amc", "load_asf", "load_bvh",
+    "Bone", "BoneNameError", "FKResult", "FrameIndexError", "IKFileError", "IKTeachError", "Motion", "Pose",
+    "Rx", "Ry", "Rz", "Skeleton", "default_paths", "forward_kinematics", "load_amc", "load_asf", "load_bvh",
     "load_default", "planar_arm", "save_amc", "save_asf", "save_bvh", "serial_chain",
 ]

@@ -28,6 +28,10 @@ class IKFileError(IKTeachError, ValueError):
         super().__init__(f"{where}: {problem}")
 
 
+class FrameIndexError(IKTeachError, IndexError):
+    """A frame index outside a clip (``motion.pose(i)``); the message gives the valid range."""
+
+
 class BoneNameError(IKTeachError, KeyError):
     """A bone name that the skeleton does not have; the message lists the valid names."""
 

@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .errors import BoneNameError, IKTeachError
+from .errors import BoneNameError, FrameIndexError, IKTeachError
 from .rotation import order_matrix
 
 ROT_DOFS = ("rx", "ry", "rz")
@@ -253,7 +253,7 @@ class Pose:
     def as_dict(self) -> dict[str, dict[str, float]]:
         """``{bone: {"rx": degrees, …}, "root": {"tx": units, …}}`` for every bone with DOF."""
         out: dict[str, dict[str, float]] = {}
-        for (b, d), v in zip(self.skeleton.dof_names, self.theta):
+        for (b, d), v in zip(self.skeleton.dof_names, self.theta, strict=True):
             out.setdefault(b, {})[d] = float(np.degrees(v)) if d in ROT_DOFS else float(v)
         return out
 
@@ -300,7 +300,8 @@ class Motion:
     def pose(self, i: int) -> Pose:
         """Frame ``i`` (0-based index into the clip, not the file's frame number)."""
         if not -self.n_frames <= i < self.n_frames:
-            raise IndexError(f"frame {i} is out of range: this clip has {self.n_frames} frames (0..{self.n_frames - 1})")
+            raise FrameIndexError(f"frame {i} is out of range: this clip has {self.n_frames} frames "
+                                  f"(0..{self.n_frames - 1})")
         return Pose(self.skeleton, self.frames[i])
 
     def __repr__(self) -> str:
