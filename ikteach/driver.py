@@ -1,0 +1,338 @@
+"""The iterative IK driver: ``solve(...)`` and its frozen result record.
+
+Each iteration (Buss 2004, §4)::
+
+    e  = t − x(θ)                      (stacked over effectors; clamped to |e| ≤ clamp_error)
+    Δθ = rule(J(θ), e, **params)       (a rule from SOLVERS, or your own function)
+    Δθ ← step · Δθ                     (then scaled so max |Δθ_k| ≤ clamp_angle, radians)
+    θ  ← clip(θ + Δθ, lower, upper)    (joint limits from the ASF, when limits=True)
+
+It stops when ``|e| < tol`` (converged), when nothing moves any more (stalled; ``limits`` when
+the joint limits hold it; ``unreachable`` when the target lies beyond the chain's reach), when
+the solver's formula does not exist (``singular``) or returns non-finite numbers (``numerical``),
+or after ``max_iter`` iterations. The returned pose is the best one seen (lowest error); a
+NaN/inf pose is never returned.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .chain import Chain
+from .jacobian import ChainKinematics
+from .skeleton import Pose, Skeleton
+from .solvers import SOLVERS, SingularJacobianError
+
+Array = NDArray[np.float64]
+
+REASONS = {
+    "converged": "the end point is within tol of the target",
+    "max_iter": "stopped after max_iter iterations without reaching tol",
+    "stalled": "the pose stopped changing before reaching tol (a local minimum or too small a step)",
+    "unreachable": "the target is beyond the chain's reach; the pose found is the closest one",
+    "limits": "the joint limits hold the chain away from the target",
+    "singular": "the solver's formula does not exist at this Jacobian",
+    "numerical": "the solver returned a non-finite Δθ; the last finite pose is returned",
+}
+
+
+@dataclass(frozen=True)
+class IKHistory:
+    """Per-iteration record: ``error[k]`` is ``|e|`` before iteration ``k`` (``iterations + 1``
+    values), ``dtheta_norm[k]`` is ``|step · Δθ|`` of iteration ``k``; ``poses`` ``(iterations + 1,
+    sk.n_dof)`` when ``record_poses=True``, else ``None``."""
+
+    error: Array
+    dtheta_norm: Array
+    poses: Array | None = None
+    effector: Array | None = None  # (iterations + 1, n_eff, 3) when record_poses
+
+
+@dataclass(frozen=True)
+class IKResult:
+    """The outcome of :func:`solve`; says honestly whether it succeeded and why not."""
+
+    pose: Pose
+    success: bool
+    reason: str
+    iterations: int
+    error: float
+    history: IKHistory
+    target: Array
+    chain: Chain
+    method: str
+    seconds: float = 0.0
+    message: str = field(default="")
+
+    @property
+    def theta(self) -> Array:
+        return self.pose.theta
+
+    def __repr__(self) -> str:
+        return (f"IKResult({'success' if self.success else 'failure'}: {self.reason}, "
+                f"{self.iterations} iterations, |e| = {self.error:.3g}, method {self.method!r})")
+
+
+def check_target(target: ArrayLike, n_eff: int) -> Array:
+    """The target(s) as ``(n_eff, 3)`` floats, or a ``ValueError`` saying what is wrong."""
+    try:
+        t = np.array(target, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"target must be numbers (x, y, z), got {target!r}") from None
+    if t.shape == (3,) and n_eff == 1:
+        t = t[None, :]
+    if t.shape != (n_eff, 3):
+        raise ValueError(f"target must have shape ({n_eff}, 3) for {n_eff} effector(s), got {t.shape}")
+    if not np.all(np.isfinite(t)):
+        raise ValueError(f"target must be finite, got {target!r}")
+    return t
+
+
+def _as_pose(sk: Skeleton, pose: Pose | ArrayLike | None) -> Array:
+    if pose is None:
+        return np.zeros(sk.n_dof)
+    th = pose.theta if isinstance(pose, Pose) else np.asarray(pose, dtype=float)
+    if th.shape != (sk.n_dof,):
+        raise ValueError(f"pose has shape {th.shape}; this skeleton has {sk.n_dof} DOF")
+    if not np.all(np.isfinite(th)):
+        raise ValueError("the start pose contains NaN or inf")
+    return np.array(th, dtype=float)
+
+
+def resolve_chain(sk: Skeleton, chain: Chain | None, start: str | None, end: str | Sequence[str] | None,
+                  **kw: Any) -> Chain:
+    if chain is not None:
+        if chain.skeleton is not sk:
+            raise ValueError("the chain was built for another skeleton")
+        return chain
+    return Chain(sk, start=start, end=end, **kw)
+
+
+def _ccd_sweep(kin: ChainKinematics, q: Array, target: Array, lo: Array, hi: Array, limits: bool) -> Array:
+    """One CCD sweep: each DOF from the end of the chain to its start, set exactly to the angle
+    (about its world axis ``a``, through its pivot ``p``) that brings the effectors closest to
+    their targets: ``δ = atan2(Σ a·(r_e × r_t), Σ r_e⊥·r_t⊥)`` over effectors."""
+    q = q.copy()
+    cols = list(range(kin.n_dof))
+    for c in reversed(cols):
+        x, J = kin.evaluate(q)
+        assert J is not None
+        Jc = J[:, c].reshape(-1, 3)
+        if not np.any(Jc):
+            continue
+        name, dof = kin.chain.dof_names[c]
+        if dof.startswith("t"):
+            a = Jc[0] / np.linalg.norm(Jc[0])
+            delta = float(np.mean((target - x) @ a))
+        else:
+            # recover axis and pivot: column = a × (x − p); use the DOF's geometry from the steps
+            a, p = _axis_pivot(kin, q, c)
+            num = den = 0.0
+            for xl, tl, jl in zip(x, target, Jc, strict=False):
+                if not np.any(jl):
+                    continue
+                re = xl - p
+                rt = tl - p
+                re = re - (re @ a) * a
+                rt = rt - (rt @ a) * a
+                num += float(a @ np.cross(re, rt))
+                den += float(re @ rt)
+            delta = math.atan2(num, den)
+        q[c] += delta
+        if limits:
+            q[c] = min(max(q[c], lo[c]), hi[c])
+    return q
+
+
+def _axis_pivot(kin: ChainKinematics, q: Array, c: int) -> tuple[Array, Array]:
+    """World axis and pivot of chain column ``c`` (from two Jacobian evaluations' geometry)."""
+    # the Jacobian column is a × (x − p) for every effector; recompute a and p directly
+    lead_q = np.asarray(q, dtype=float)
+    Ws: list[Array] = []
+    Ps: list[Array] = []
+    eye = np.eye(3)
+    from .rotation import axis_rotation
+    for st in kin.steps:
+        Wp = Ws[st.parent] if st.parent >= 0 else eye
+        Pp = Ps[st.parent] if st.parent >= 0 else np.zeros(3)
+        t = st.offset.copy()
+        for ax, cc, k in st.trans:
+            t[ax] += lead_q[cc] if cc >= 0 else kin.theta[k]
+        P = Pp + Wp @ t
+        if st.L_fixed is not None:
+            W = Wp @ st.L_fixed
+        else:
+            G = Wp @ st.C
+            for ax, cc, k in st.rot:
+                if cc == c:
+                    return G[:, ax].copy(), P
+                G = G @ axis_rotation(ax, lead_q[cc] if cc >= 0 else kin.theta[k])
+            W = G @ st.Cinv
+        Ws.append(W)
+        Ps.append(P)
+    raise ValueError(f"column {c} is not a rotation of this chain")  # pragma: no cover
+
+
+def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain: Chain | None = None, *,
+          start: str | None = None, end: str | Sequence[str] | None = None,
+          method: str | Callable[..., Array] = "dls", step: float = 1.0, tol: float = 1e-3,
+          max_iter: int = 200, lam: float | None = None, clamp_error: float | None = None,
+          clamp_angle: float | None = None, limits: bool = False, record_poses: bool = False,
+          secondary: Callable[[Array], Array] | None = None,
+          jacobian: Callable[[Skeleton, Array, Chain], Array] | None = None,
+          stall_tol: float = 1e-12, patience: int = 20, **params: Any) -> IKResult:
+    """Solve IK: move the chain's DOF so that its end point(s) reach ``target``.
+
+    Parameters
+    ----------
+    sk, pose : the skeleton and the start pose (``None``: rest pose).
+    target : ``(3,)`` for one effector, ``(n_effectors, 3)`` for several; pinned bones are filled
+        in from the start pose, so give targets for ``chain.ends`` only or for all effectors.
+    chain : a :class:`Chain`, or give ``start=`` / ``end=``.
+    method : a name in :data:`ikteach.SOLVERS` or ``"ccd"``, or a function ``rule(J, e, **params)``.
+    step : the factor on Δθ (dimensionless). tol : stop when ``|e| < tol`` (length units).
+    lam : damping λ for ``dls``/``dls_svd`` (length units; default 0.1) and ``lm_chan`` (default 1).
+    clamp_error : Buss's clamp, ``e ← e · min(1, D_max/|e|)``. clamp_angle : max ``|Δθ_k|`` (rad).
+    limits : keep every angle inside the ASF ``limits`` (clamp each iteration).
+    record_poses : keep every iteration's pose (for animations).
+    secondary : ``φ(θ_chain) → Δθ`` wish for ``pinv_nullspace`` (projected into the null space).
+    jacobian : your own ``J(sk, theta, chain)`` in place of the analytic one (for experiments).
+    **params : passed to the rule (``tol`` is reserved for the driver; use ``pinv_tol=``).
+
+    Returns an :class:`IKResult`; its ``pose`` is the best pose seen and ``reason`` one of
+    ``converged``, ``max_iter``, ``stalled``, ``unreachable``, ``limits``, ``singular``,
+    ``numerical``.
+    """
+    t0 = time.perf_counter()
+    ch = resolve_chain(sk, chain, start, end)
+    theta = _as_pose(sk, pose)
+    if isinstance(method, str):
+        if method != "ccd" and method not in SOLVERS:
+            raise ValueError(f"unknown method {method!r}; choose one of {', '.join([*SOLVERS, 'ccd'])}")
+        rule = SOLVERS.get(method)
+        mname = method
+    elif callable(method):
+        rule = method
+        mname = getattr(method, "__name__", "custom")
+    else:
+        raise ValueError(f"method must be a name or a function, got {method!r}")
+    for name, v in (("step", step), ("tol", tol)):
+        if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+            raise ValueError(f"{name} must be a positive finite number, got {v!r}")
+    if not (isinstance(max_iter, (int, np.integer)) and max_iter >= 0):
+        raise ValueError(f"max_iter must be a non-negative integer, got {max_iter!r}")
+    if lam is not None:
+        if not (math.isfinite(lam) and lam >= 0):
+            raise ValueError(f"lam must be a finite number >= 0, got {lam!r}")
+        params["lam"] = lam
+    if "pinv_tol" in params:
+        params["tol"] = params.pop("pinv_tol")
+
+    kin = ChainKinematics(ch, theta)
+    q = theta[ch.dof].copy()
+    lo, hi = ch.lower, ch.upper
+    if limits:
+        q = np.clip(q, lo, hi)
+    x, _ = kin.evaluate(q, jac=False)
+    n_end = len(ch.ends)
+    tgt_in = np.array(target, dtype=float) if not isinstance(target, np.ndarray) else target
+    if ch.pinned and np.shape(tgt_in) in ((3,), (n_end, 3)) and np.shape(tgt_in) != (ch.n_effectors, 3):
+        t_end = check_target(tgt_in, n_end)
+        t = np.concatenate([t_end, x[n_end:]], axis=0)
+    else:
+        t = check_target(tgt_in, ch.n_effectors)
+
+    # reachability: distance from the first pivot against the chain's reach (no root translation)
+    fk_pivot = kin.full_theta(q)
+    from .fk import forward_kinematics
+    pivot = forward_kinematics(sk, fk_pivot).start_of(ch.first_pivot)
+    beyond = (not ch.root_translation) and bool(np.linalg.norm(t[0] - pivot) > ch.reach * (1 + 1e-9))
+
+    errs = [float(np.linalg.norm(t - x))]
+    dnorms: list[float] = []
+    poses = [kin.full_theta(q)] if record_poses else None
+    effs = [x.copy()] if record_poses else None
+    best_q, best_err = q.copy(), errs[0]
+    reason = "max_iter"
+    message = ""
+    since_best = 0
+    it = 0
+    while True:
+        if errs[-1] < tol:
+            reason = "converged"
+            break
+        if it >= max_iter:
+            reason = "max_iter"
+            break
+        if mname == "ccd" and rule is None:
+            q_new = _ccd_sweep(kin, q, t, lo, hi, limits)
+        else:
+            if jacobian is not None:
+                J = np.asarray(jacobian(sk, kin.full_theta(q), ch), dtype=float)
+            else:
+                _, J = kin.evaluate(q)
+            assert J is not None
+            e = (t - x).reshape(-1)
+            if clamp_error is not None:
+                ne = float(np.linalg.norm(e))
+                if ne > clamp_error:
+                    e = e * (clamp_error / ne)
+            kw = dict(params)
+            if secondary is not None:
+                kw["phi"] = np.asarray(secondary(q), dtype=float)
+            try:
+                dq = np.asarray(rule(J, e, **kw), dtype=float)  # type: ignore[misc]
+            except (SingularJacobianError, np.linalg.LinAlgError) as exc:
+                reason, message = "singular", str(exc)
+                break
+            if dq.shape != q.shape:
+                raise ValueError(f"the solver returned Δθ of shape {dq.shape}; expected {q.shape}")
+            if not np.all(np.isfinite(dq)):
+                reason, message = "numerical", "the solver returned NaN or inf"
+                break
+            dq = step * dq
+            if clamp_angle is not None:
+                mx = float(np.max(np.abs(dq)))
+                if mx > clamp_angle:
+                    dq = dq * (clamp_angle / mx)
+            q_new = q + dq
+            if limits:
+                q_new = np.clip(q_new, lo, hi)
+        moved = float(np.linalg.norm(q_new - q))
+        dnorms.append(moved)
+        q = q_new
+        it += 1
+        x, _ = kin.evaluate(q, jac=False)
+        err = float(np.linalg.norm(t - x))
+        if not math.isfinite(err):
+            reason, message = "numerical", "the pose became non-finite"
+            break
+        errs.append(err)
+        if record_poses:
+            poses.append(kin.full_theta(q))  # type: ignore[union-attr]
+            effs.append(x.copy())  # type: ignore[union-attr]
+        if err < best_err * (1 - 1e-9) - 1e-15:
+            best_err, best_q = err, q.copy()
+            since_best = 0
+        else:
+            since_best += 1
+        if err >= tol and (moved <= stall_tol * (1 + float(np.linalg.norm(q))) or since_best >= patience):
+            at_limit = limits and bool(np.any((q <= lo + 1e-12) | (q >= hi - 1e-12)))
+            reason = "unreachable" if beyond else ("limits" if at_limit else "stalled")
+            break
+    if reason == "converged":
+        best_q, best_err = q, errs[-1]
+    final = kin.full_theta(best_q)
+    hist = IKHistory(np.array(errs), np.array(dnorms), None if poses is None else np.array(poses),
+                     None if effs is None else np.array(effs))
+    if reason == "max_iter" and beyond:
+        reason = "unreachable"
+    return IKResult(Pose(sk, final), reason == "converged", reason, it, float(best_err), hist, t, ch, mname,
+                    time.perf_counter() - t0, message or REASONS[reason])

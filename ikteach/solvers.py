@@ -1,0 +1,214 @@
+"""Δθ rules: given the Jacobian ``J`` (``m × n``) and the error ``e = t − x`` (``m``), return ``Δθ`` (``n``).
+
+Every rule has the signature ``rule(J, e, **params) -> Δθ`` and ignores parameters it does not
+use, so any user function of that shape can stand in for one (the notebooks pass deliberately
+wrong variants). ``SOLVERS`` maps names to rules. Units: ``e`` and ``λ`` in skeleton length
+units, ``Δθ`` in radians (before the driver multiplies it by ``step``).
+
+References: S. R. Buss, *Introduction to Inverse Kinematics with Jacobian Transpose, Pseudoinverse
+and Damped Least Squares methods* (2004); S. R. Buss and J.-S. Kim, *Selectively Damped Least
+Squares for Inverse Kinematics*, J. Graphics Tools 10(3) (2005); C. W. Wampler, *Manipulator
+inverse kinematic solutions based on vector formulations and damped least-squares methods*, IEEE
+SMC 16(1) (1986); S. K. Chan and P. D. Lawrence, *General inverse kinematics with the error damped
+pseudoinverse*, ICRA (1988); T. Sugihara, *Solvability-unconcerned inverse kinematics by the
+Levenberg–Marquardt method*, IEEE T-RO 27(5) (2011).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any, Protocol
+
+import numpy as np
+import scipy.linalg
+from numpy.typing import NDArray
+
+from .errors import IKTeachError
+
+Array = NDArray[np.float64]
+
+
+class SolverRule(Protocol):
+    def __call__(self, J: Array, e: Array, **params: Any) -> Array: ...
+
+
+class SingularJacobianError(IKTeachError, np.linalg.LinAlgError):
+    """The method's formula does not exist at this ``J`` (e.g. ``J Jᵀ`` is singular)."""
+
+
+def transpose(J: Array, e: Array, **_: Any) -> Array:
+    """Jacobian transpose with Buss's step length (Buss 2004, eq. 6)::
+
+        Δθ = α Jᵀ e,   α = ⟨e, J Jᵀ e⟩ / ⟨J Jᵀ e, J Jᵀ e⟩
+
+    ``α`` minimises ``|e − α J Jᵀ e|``; ``Δθ = 0`` when ``J Jᵀ e = 0``.
+    """
+    g = J.T @ e
+    JJe = J @ g
+    den = JJe @ JJe
+    if den <= 0.0:
+        return np.zeros(J.shape[1])
+    return (e @ JJe / den) * g
+
+
+def pinv(J: Array, e: Array, *, tol: float = 1e-6, **_: Any) -> Array:
+    """Pseudoinverse by a hand-made thin SVD: ``Δθ = J⁺ e = V Σ⁺ Uᵀ e``.
+
+    ``Σ⁺`` inverts the singular values ``σ_i > tol`` and zeroes the rest (``tol`` absolute, in
+    length units per radian; 1e-6 as in the course framework). Buss 2004, eq. 8.
+    """
+    U, s, Vt = np.linalg.svd(J, full_matrices=False)
+    s_inv = np.where(s > tol, 1.0 / np.where(s > tol, s, 1.0), 0.0)
+    return Vt.T @ (s_inv * (U.T @ e))
+
+
+def pinv_matrix(J: Array, tol: float = 1e-6) -> Array:
+    """``J⁺ = V Σ⁺ Uᵀ`` as a matrix (same tolerance rule as :func:`pinv`)."""
+    U, s, Vt = np.linalg.svd(J, full_matrices=False)
+    s_inv = np.where(s > tol, 1.0 / np.where(s > tol, s, 1.0), 0.0)
+    return (Vt.T * s_inv) @ U.T
+
+
+def lstsq(J: Array, e: Array, **_: Any) -> Array:
+    """Minimum-norm least squares by ``scipy.linalg.lstsq(J, e, lapack_driver="gelsd")``.
+
+    LAPACK's divide-and-conquer SVD: the analogue of Eigen's ``J.bdcSvd(ComputeThinU |
+    ComputeThinV).solve(e)`` used in the course framework.
+    """
+    return scipy.linalg.lstsq(J, e, lapack_driver="gelsd")[0]
+
+
+def numpy_pinv(J: Array, e: Array, **_: Any) -> Array:
+    """``numpy.linalg.pinv(J) @ e`` (relative cut-off ``rcond = 1e-15 · max σ``)."""
+    return np.linalg.pinv(J) @ e
+
+
+def normal(J: Array, e: Array, **_: Any) -> Array:
+    """Right pseudoinverse from the normal equations: ``Δθ = Jᵀ (J Jᵀ)⁻¹ e``.
+
+    Exists only when ``J`` has full row rank; raises :class:`SingularJacobianError` when
+    ``J Jᵀ`` is singular (e.g. a stretched arm). (``(JᵀJ)⁻¹Jᵀ`` is for tall ``J`` and is always
+    singular for the wide Jacobians of IK.)
+    """
+    A = J @ J.T
+    if not np.all(np.isfinite(A)) or np.linalg.cond(A) > 1e12:
+        rank = int(np.linalg.matrix_rank(J))
+        raise SingularJacobianError(
+            f"J Jᵀ is singular (rank of J is {rank} < {J.shape[0]}): Jᵀ(JJᵀ)⁻¹ does not exist here; "
+            "use 'pinv', 'lstsq' or 'dls'")
+    return J.T @ np.linalg.solve(A, e)
+
+
+def dls(J: Array, e: Array, *, lam: float = 0.1, **_: Any) -> Array:
+    """Damped least squares (Wampler 1986; Buss 2004, eq. 10–11)::
+
+        Δθ = Jᵀ (J Jᵀ + λ² I)⁻¹ e = Σ_i σ_i / (σ_i² + λ²) · v_i u_iᵀ e
+
+    ``λ`` in length units: larger λ means smaller, smoother steps near singularities.
+    """
+    m = J.shape[0]
+    return J.T @ np.linalg.solve(J @ J.T + (lam * lam) * np.eye(m), e)
+
+
+def dls_svd(J: Array, e: Array, *, lam: float = 0.1, **_: Any) -> Array:
+    """The SVD form of :func:`dls`: ``Σ σ_i/(σ_i² + λ²) v_i u_iᵀ e`` (same numbers)."""
+    U, s, Vt = np.linalg.svd(J, full_matrices=False)
+    return Vt.T @ (s / (s * s + lam * lam) * (U.T @ e))
+
+
+def _clamp_max_abs(w: Array, d: float) -> Array:
+    m = np.max(np.abs(w)) if w.size else 0.0
+    return w if m <= d else w * (d / m)
+
+
+def sdls(J: Array, e: Array, *, gamma_max: float = np.pi / 4, **_: Any) -> Array:
+    """Selectively damped least squares (Buss & Kim 2005, §3).
+
+    For each singular triple ``(σ_i, u_i, v_i)`` of ``J = U Σ Vᵀ`` with ``σ_i > 0``::
+
+        α_i = u_iᵀ e
+        N_i = Σ_ℓ |u_i,ℓ|                       (ℓ over effectors, 3-blocks of u_i)
+        M_i = σ_i⁻¹ Σ_j |v_ji| Σ_ℓ |J_ℓj|       (|J_ℓj|: norm of the 3-block of column j)
+        γ_i = γ_max · min(1, N_i / M_i)
+        φ_i = ClampMaxAbs(σ_i⁻¹ α_i v_i, γ_i)
+        Δθ  = ClampMaxAbs(Σ_i φ_i, γ_max)
+
+    ``ClampMaxAbs(w, d)`` scales ``w`` so that its largest component is at most ``d`` (radians).
+    """
+    m, n = J.shape
+    k = m // 3
+    U, s, Vt = np.linalg.svd(J, full_matrices=False)
+    rho = np.linalg.norm(J.reshape(k, 3, n), axis=1).sum(axis=0)  # (n,) Σ_ℓ |J_ℓj|
+    out = np.zeros(n)
+    smax = s[0] if s.size else 0.0
+    for i, si in enumerate(s):
+        if si <= 1e-12 * max(smax, 1.0):
+            continue
+        u = U[:, i]
+        v = Vt[i]
+        alpha = u @ e
+        N = np.linalg.norm(u.reshape(k, 3), axis=1).sum()
+        M = (np.abs(v) @ rho) / si
+        gamma = gamma_max * min(1.0, N / M) if M > 0 else gamma_max
+        out += _clamp_max_abs((alpha / si) * v, gamma)
+    return _clamp_max_abs(out, gamma_max)
+
+
+def lm_chan(J: Array, e: Array, *, lam: float = 1.0, **_: Any) -> Array:
+    """Levenberg–Marquardt with Chan & Lawrence's error damping (1988)::
+
+        Δθ = Jᵀ (J Jᵀ + λ E_k I)⁻¹ e,   E_k = ½ eᵀ e
+
+    The damping shrinks as the error does, so the end game is Gauss–Newton fast.
+    """
+    Ek = 0.5 * float(e @ e)
+    return J.T @ np.linalg.solve(J @ J.T + (lam * Ek) * np.eye(J.shape[0]), e)
+
+
+def lm_sugihara(J: Array, e: Array, *, wbar: float = 1e-3, **_: Any) -> Array:
+    """Levenberg–Marquardt with Sugihara's damping (2011)::
+
+        Δθ = (Jᵀ J + W_N)⁻¹ Jᵀ e,   W_N = (E_k + w̄) I,   E_k = ½ eᵀ e
+
+    computed as ``Jᵀ (J Jᵀ + (E_k + w̄) I)⁻¹ e`` (the same vector, a 3×3 solve). ``w̄`` (length²)
+    keeps the step bounded when ``E_k`` is small and ``J`` is singular; Sugihara suggests
+    ``w̄ ≈ 1e-3 · l²`` for a characteristic length ``l``. Solves unreachable targets to the
+    closest point without blowing up.
+    """
+    d = 0.5 * float(e @ e) + wbar
+    return J.T @ np.linalg.solve(J @ J.T + d * np.eye(J.shape[0]), e)
+
+
+def pinv_nullspace(J: Array, e: Array, *, phi: Array | None = None, tol: float = 1e-6, **_: Any) -> Array:
+    """Pseudoinverse with a secondary goal in the null space (Buss 2004, eq. 9)::
+
+        Δθ = J⁺ e + (I − J⁺ J) φ
+
+    ``φ`` (radians, ``n``) is the change the secondary goal wants (e.g. ``−k (θ − θ_rest)``); the
+    projection removes every part of it that would move the effectors.
+    """
+    Jp = pinv_matrix(J, tol)
+    out = Jp @ e
+    if phi is not None:
+        out = out + phi - Jp @ (J @ phi)
+    return out
+
+
+SOLVERS: dict[str, Callable[..., Array]] = {
+    "transpose": transpose,
+    "pinv": pinv,
+    "lstsq": lstsq,
+    "numpy_pinv": numpy_pinv,
+    "normal": normal,
+    "dls": dls,
+    "dls_svd": dls_svd,
+    "sdls": sdls,
+    "lm": lm_sugihara,
+    "lm_chan": lm_chan,
+    "pinv_nullspace": pinv_nullspace,
+}
+"""Name → Δθ rule. ``"lm"`` is Sugihara's; ``"ccd"`` (not a Jacobian rule) is handled by
+:func:`ikteach.solve` itself and listed in :data:`METHODS`."""
+
+METHODS: tuple[str, ...] = (*SOLVERS, "ccd")
+"""Every ``method=`` that :func:`ikteach.solve` accepts."""
