@@ -10,6 +10,7 @@ from .builders import planar_arm, serial_chain
 from .bundled import default_paths, load_default
 from .bvh import load_bvh, save_bvh
 from .chain import Chain, tree_path
+from .course import CourseSetup, course_setup
 from .driver import IKHistory, IKResult, solve
 from .errors import BoneNameError, FrameIndexError, IKFileError, IKTeachError
 from .fk import FKResult, forward_kinematics
@@ -21,7 +22,7 @@ from .solvers import METHODS, SOLVERS, SingularJacobianError
 __version__ = "0.1.0"
 
 __all__ = [
-    "METHODS", "SOLVERS", "Chain", "ChainKinematics", "IKHistory", "IKResult", "SingularJacobianError",
+    "METHODS", "SOLVERS", "Chain", "CourseSetup", "course_setup", "ChainKinematics", "IKHistory", "IKResult", "SingularJacobianError",
     "effector_points", "jacobian", "numerical_jacobian", "solve", "tree_path",
     "Bone", "BoneNameError", "FKResult", "FrameIndexError", "IKFileError", "IKTeachError", "Motion", "Pose",
     "Rx", "Ry", "Rz", "Skeleton", "default_paths", "forward_kinematics", "load_amc", "load_asf", "load_bvh",
