@@ -53,12 +53,12 @@ class CourseSetup:
 
 
 def default_bones(sk: Skeleton) -> tuple[str, str]:
-    """``lowerback → rfingers`` when the skeleton has them, else the root's first child → the deepest bone."""
+    """``lowerback → rfingers`` when the skeleton has them, else the deepest bone's branch from the root's child."""
     if "lowerback" in sk.names and "rfingers" in sk.names:
         return "lowerback", "rfingers"
-    kids = sk.children(sk.root)
-    start = kids[0] if kids else sk.root
-    deepest = max(sk.names, key=lambda n: (sk.depth(n), start in sk.ancestors(n)))
+    deepest = max(sk.names, key=sk.depth)
+    anc = sk.ancestors(deepest)
+    start = anc[-2] if len(anc) >= 2 else deepest
     return start, deepest
 
 
