@@ -51,6 +51,7 @@ def asf_text(path: Path) -> dict:
     bones: list[dict] = []
     hierarchy: list[tuple[str, list[str]]] = []
     root_order: list[str] = []
+    root: dict[str, list] = {"position": [0.0] * 3, "orientation": [0.0] * 3, "axis": ["XYZ"]}
     units: dict[str, str] = {}
     section = None
     cur: dict | None = None
@@ -66,6 +67,10 @@ def asf_text(path: Path) -> dict:
             units[toks[0]] = toks[1]
         elif section == ":root" and toks[0] == "order":
             root_order = [t.lower() for t in toks[1:]]
+        elif section == ":root" and toks[0] in ("position", "orientation"):
+            root[toks[0]] = [float(t) for t in toks[1:4]]
+        elif section == ":root" and toks[0] == "axis":
+            root["axis"] = [toks[1]]
         elif section == ":bonedata":
             if toks[0] == "begin":
                 cur = {"dof": [], "limits": 0, "axis": [0.0, 0.0, 0.0], "order": "XYZ"}
@@ -88,7 +93,7 @@ def asf_text(path: Path) -> dict:
                     cur["limits"] += line.count("(")
         elif section == ":hierarchy" and toks[0] not in ("begin", "end"):
             hierarchy.append((toks[0], toks[1:]))
-    return {"bones": bones, "hierarchy": hierarchy, "root_order": root_order, "units": units}
+    return {"bones": bones, "hierarchy": hierarchy, "root_order": root_order, "root": root, "units": units}
 
 
 def amc_text(path: Path) -> list[tuple[int, dict[str, list[float]]]]:
