@@ -206,9 +206,11 @@ def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain:
     jacobian : your own ``J(sk, theta, chain)`` in place of the analytic one (for experiments).
     **params : passed to the rule (``tol`` is reserved for the driver; use ``pinv_tol=``).
 
-    Returns an :class:`IKResult`; its ``pose`` is the best pose seen and ``reason`` one of
-    ``converged``, ``max_iter``, ``stalled``, ``unreachable``, ``limits``, ``singular``,
-    ``numerical``.
+    Returns
+    -------
+    IKResult
+        Its ``pose`` is the best pose seen and ``reason`` one of ``converged``, ``max_iter``,
+        ``stalled``, ``unreachable``, ``limits``, ``singular``, ``numerical``.
     """
     t0 = time.perf_counter()
     ch = resolve_chain(sk, chain, start, end)
