@@ -1,6 +1,6 @@
 """Author the bundled humanoid (ikteach/data/humanoid.asf) and its short walk-and-wave clip.
 
-Written by the project (not derived from any capture): human proportions for a 1.75 m adult in
+Written by the project (not derived from any capture): human proportions for a 1.6 m adult in
 metres, CMU-compatible bone names and DOF sets, y up, facing +z. Run from the repository root:
 ``python tools/make_humanoid.py``. The clip is procedural (sinusoids); the root height is set per
 frame so that the lower foot touches the ground (y = 0).
@@ -27,13 +27,13 @@ def bone(name, parent, direction, length, axis=(0, 0, 0), dof=(), limits=()):
 
 
 for side, sx in (("l", 1.0), ("r", -1.0)):
-    bone(f"{side}hipjoint", "root", (0.55 * sx, -0.8, 0.2), 0.095)
-    bone(f"{side}femur", f"{side}hipjoint", (0.26 * sx, -0.966, 0.0), 0.43, (0, 0, 15 * sx), ("rx", "ry", "rz"),
+    bone(f"{side}hipjoint", "root", (0.8 * sx, -0.55, 0.12), 0.11)
+    bone(f"{side}femur", f"{side}hipjoint", (0.05 * sx, -1.0, 0.0), 0.43, (0, 0, 3 * sx), ("rx", "ry", "rz"),
          ((-160, 20), (-70, 70), (-60, 70) if sx > 0 else (-70, 60)))
-    bone(f"{side}tibia", f"{side}femur", (0.26 * sx, -0.966, 0.0), 0.42, (0, 0, 15 * sx), ("rx",), ((-10, 170),))
-    bone(f"{side}foot", f"{side}tibia", (0.05 * sx, -0.25, 0.97), 0.14, (-90, 0, 15 * sx), ("rx", "rz"),
+    bone(f"{side}tibia", f"{side}femur", (0.03 * sx, -1.0, 0.0), 0.42, (0, 0, 2 * sx), ("rx",), ((-10, 170),))
+    bone(f"{side}foot", f"{side}tibia", (0.05 * sx, -0.25, 0.97), 0.14, (-90, 0, 2 * sx), ("rx", "rz"),
          ((-45, 90), (-70, 20) if sx > 0 else (-20, 70)))
-    bone(f"{side}toes", f"{side}foot", (0.0, 0.0, 1.0), 0.06, (-90, 0, 15 * sx), ("rx",), ((-90, 20),))
+    bone(f"{side}toes", f"{side}foot", (0.0, 0.0, 1.0), 0.06, (-90, 0, 2 * sx), ("rx",), ((-90, 20),))
 bone("lowerback", "root", (0.0, 1.0, 0.0), 0.11, (0, 0, 0), ("rx", "ry", "rz"), ((-20, 45), (-30, 30), (-30, 30)))
 bone("upperback", "lowerback", (0.0, 1.0, 0.0), 0.11, (0, 0, 0), ("rx", "ry", "rz"), ((-20, 45), (-30, 30), (-30, 30)))
 bone("thorax", "upperback", (0.0, 1.0, 0.0), 0.11, (0, 0, 0), ("rx", "ry", "rz"), ((-20, 45), (-30, 30), (-30, 30)))
@@ -46,7 +46,7 @@ for side, sx in (("l", 1.0), ("r", -1.0)):
     bone(f"{side}humerus", f"{side}clavicle", (sx, 0.0, 0.0), 0.29, (0, 0, 90 * sx), ("rx", "ry", "rz"),
          ((-60, 90), (-90, 90), (-90, 90)))
     bone(f"{side}radius", f"{side}humerus", (sx, 0.0, 0.0), 0.25, (0, 0, 90 * sx), ("rx",), ((-10, 170),))
-    bone(f"{side}wrist", f"{side}radius", (sx, 0.0, 0.0), 0.06, (0, 0, 90 * sx), ("ry",), ((-180, 0) if sx > 0 else (0, 180),))
+    bone(f"{side}wrist", f"{side}radius", (sx, 0.0, 0.0), 0.06, (0, 0, 90 * sx), ("ry",), ((-90, 90),))
     bone(f"{side}hand", f"{side}wrist", (sx, 0.0, 0.0), 0.07, (0, 0, 90 * sx), ("rx", "rz"), ((-90, 90), (-20, 20)))
     bone(f"{side}fingers", f"{side}hand", (sx, 0.0, 0.0), 0.06, (0, 0, 90 * sx), ("rx",), ((0, 90),))
     bone(f"{side}thumb", f"{side}wrist", (0.707 * sx, 0.0, 0.707), 0.04, (-90, -45 * sx, 0), ("rx", "rz"),
@@ -67,7 +67,7 @@ def write_asf(path: Path) -> None:
     L = ["# ikteach bundled humanoid: authored by the ikteach project (procedural, not captured).",
          "# Units: metres and degrees. y is up, the character faces +z, left is +x.",
          ":version 1.10", ":name ikteach-humanoid", ":units", "  mass 1.0", "  length 1.0", "  angle deg",
-         ":documentation", "  A 1.75 m adult with CMU-compatible bone names and DOF sets,",
+         ":documentation", "  A 1.6 m adult with CMU-compatible bone names and DOF sets,",
          "  authored for the ikteach course. Licence: same as ikteach.",
          ":root", "  order TX TY TZ RX RY RZ", "  axis XYZ", "  position 0 0 0", "  orientation 0 0 0",
          ":bonedata"]
@@ -119,11 +119,11 @@ def write_amc(asf: Path, path: Path, fps: int = 60, seconds: float = 3.0) -> Non
         put("thorax", "ry", -4 * math.sin(ph))
         put("head", "rx", -5.0)
         # left arm swings down by the side; right arm raises and waves (lifts in over the first second)
-        put("lhumerus", "rz", -70.0)
+        put("lhumerus", "rz", -80.0)
         put("lhumerus", "rx", 20 * s2)
         put("lradius", "rx", 20.0)
         lift = min(1.0, ti / 1.0)
-        put("rhumerus", "rz", 70.0 - lift * 140.0)
+        put("rhumerus", "rz", 80.0 - lift * 150.0)
         put("rhumerus", "rx", -lift * 30.0)
         put("rradius", "rx", 20.0 + lift * (60 + 25 * math.sin(2 * math.pi * 1.5 * ti)))
         put("rhand", "rz", lift * 10 * math.sin(2 * math.pi * 1.5 * ti))
