@@ -1,0 +1,290 @@
+"""The ``ikteach`` command line (DESIGN.md §5).
+
+Subcommands::
+
+    ikteach info [FILE] [--amc AMC] [--scale S] [--json]
+    ikteach fk [ASF [AMC] | BVH] [--frame N] [--scale S] [--json | --csv]
+
+With no file, the bundled humanoid and its motion are used. ``--json`` prints exactly one JSON
+object on stdout. Problems (a bad file, a bone or frame that does not exist) are printed to stderr
+as ``ikteach: error: …`` and the exit status is 2.
+
+Adding a subcommand: write ``_args_<name>(p)`` (its arguments) and ``_cmd_<name>(args) -> int``
+(what it does; print, return the exit status), then add one row to :data:`COMMANDS`. Raise an
+:class:`ikteach.IKTeachError` or ``ValueError`` for user errors; :func:`main` reports them.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import sys
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .amc import load_amc
+from .asf import load_asf
+from .bundled import default_paths, load_default
+from .bvh import load_bvh
+from .errors import IKTeachError
+from .fk import forward_kinematics
+from .skeleton import Motion, Pose, Skeleton
+
+EXIT_USER_ERROR = 2
+
+# -- shared helpers (for every subcommand) ------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Loaded:
+    """What :func:`load_inputs` found: the skeleton, the motion (or ``None``) and where they came from."""
+
+    skeleton: Skeleton
+    motion: Motion | None
+    file: str
+    amc: str | None
+    fmt: str
+
+
+def file_kind(path: str | Path) -> str:
+    """``"asf"``, ``"amc"`` or ``"bvh"`` from the suffix (or, failing that, the first word of the file)."""
+    p = Path(path)
+    suffix = p.suffix.lower().lstrip(".")
+    if suffix in ("asf", "amc", "bvh"):
+        return suffix
+    try:
+        with p.open("rb") as fh:
+            head = fh.read(4096).decode("latin-1")
+    except OSError:
+        return "asf"  # the ASF reader then reports the missing/unreadable file properly
+    words = [w for ln in head.splitlines() if not ln.lstrip().startswith("#") for w in ln.split()]
+    return "bvh" if words[:1] and words[0].upper() == "HIERARCHY" else "asf"
+
+
+def load_inputs(file: str | None, amc: str | None = None, scale: float = 1.0) -> Loaded:
+    """Load ``file`` (ASF or BVH; ``None``: the bundled humanoid) and, for ASF, the optional AMC."""
+    if file is None:
+        asf_path, amc_path = default_paths()
+        if amc is None:
+            sk, motion = load_default(scale=scale)
+            return Loaded(sk, motion, str(asf_path), str(amc_path), "asf")
+        file = str(asf_path)
+    kind = file_kind(file)
+    if kind == "amc":
+        raise ValueError(f"{file}: an AMC file needs its skeleton; give the ASF first (e.g. 'ikteach fk SKEL.asf "
+                         f"{Path(file).name}')")
+    if kind == "bvh":
+        if amc is not None:
+            raise ValueError(f"{file}: a BVH file holds its own motion; an AMC file cannot be added to it")
+        sk, motion = load_bvh(file, scale=scale)
+        return Loaded(sk, motion, str(file), None, "bvh")
+    sk = load_asf(file, scale=scale)
+    motion = load_amc(amc, sk) if amc is not None else None
+    return Loaded(sk, motion, str(file), None if amc is None else str(amc), "asf")
+
+
+def frame_index(motion: Motion, number: int | None) -> int:
+    """0-based index of the frame whose *file* frame number is ``number`` (``None``: the first)."""
+    if number is None:
+        return 0
+    assert motion.frame_numbers is not None
+    hits = np.flatnonzero(motion.frame_numbers == number)
+    if len(hits) == 0:
+        lo, hi = int(motion.frame_numbers[0]), int(motion.frame_numbers[-1])
+        raise ValueError(f"frame {number} is not in the motion (its frames are numbered {lo}..{hi})")
+    return int(hits[0])
+
+
+def units_of(sk: Skeleton) -> dict[str, Any]:
+    """The length / angle / mass units as the file gives them, and the scale applied on loading."""
+    if sk.fmt == "asf":
+        u = sk.meta.get("units", {})
+        return {"length": u.get("length", 1.0), "angle": sk.meta.get("angle_unit", "deg"),
+                "mass": u.get("mass", 1.0), "scale": sk.scale}
+    return {"length": 1.0, "angle": "deg", "scale": sk.scale}
+
+
+def print_json(obj: Any) -> None:
+    """Exactly one JSON object on stdout (no NaN/Infinity)."""
+    sys.stdout.write(json.dumps(obj, indent=2, allow_nan=False) + "\n")
+
+
+def _vec(v: np.ndarray) -> list[float]:
+    return [float(x) for x in v]
+
+
+def _add_load_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--scale", type=float, default=1.0,
+                   help="multiply lengths and the root translation (the course used 0.4; default 1)")
+
+
+# -- info -----------------------------------------------------------------------------------------
+
+
+def _args_info(p: argparse.ArgumentParser) -> None:
+    p.add_argument("file", nargs="?", help="ASF or BVH file (default: the bundled humanoid and its motion)")
+    p.add_argument("--amc", help="AMC motion for the ASF skeleton")
+    _add_load_args(p)
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+
+
+def _cmd_info(args: argparse.Namespace) -> int:
+    ld = load_inputs(args.file, args.amc, args.scale)
+    sk, motion = ld.skeleton, ld.motion
+    fk = forward_kinematics(sk, motion if motion is not None else sk.rest_pose())
+    lo, hi = fk.bounding_box()
+    n_rot = int(np.count_nonzero(sk.dof_is_rot))
+    info: dict[str, Any] = {
+        "file": ld.file,
+        "format": ld.fmt,
+        "name": sk.name,
+        "bones": sk.n_bones,
+        "dof": sk.n_dof,
+        "rotational_dof": n_rot,
+        "translational_dof": sk.n_dof - n_rot,
+        "root": sk.root,
+        "units": units_of(sk),
+        "motion": None if motion is None else ld.amc or ld.file,
+        "frames": None if motion is None else motion.n_frames,
+        "frame_time": None if motion is None else motion.frame_time,
+        "duration": None if motion is None else motion.n_frames * motion.frame_time,
+        "bounding_box": {"min": _vec(lo), "max": _vec(hi), "over": "rest pose" if motion is None else "all frames"},
+        "hierarchy": [{"bone": b.name, "parent": b.parent, "depth": sk.depth(b.name), "dof": list(b.dof)}
+                      for b in sk.bones],
+    }
+    if args.json:
+        print_json(info)
+        return 0
+    u = info["units"]
+    unit_text = ", ".join(f"{k} {v}" for k, v in u.items())
+    print(f"file:      {ld.file} ({ld.fmt.upper()})")
+    print(f"name:      {sk.name}")
+    print(f"bones:     {sk.n_bones}")
+    print(f"DOF:       {sk.n_dof} ({n_rot} rotational, {sk.n_dof - n_rot} translational)")
+    print(f"units:     {unit_text}")
+    if motion is None:
+        print("frames:    - (no motion; give --amc AMC)")
+    else:
+        print(f"motion:    {info['motion']}")
+        print(f"frames:    {motion.n_frames} ({1.0 / motion.frame_time:g} fps, {info['duration']:.3f} s)")
+    print(f"bounding box ({info['bounding_box']['over']}):")
+    print("  min " + " ".join(f"{v:12.6g}" for v in lo))
+    print("  max " + " ".join(f"{v:12.6g}" for v in hi))
+    print("hierarchy:")
+    for line in sk.tree_lines():
+        print("  " + line)
+    return 0
+
+
+# -- fk -------------------------------------------------------------------------------------------
+
+
+def _args_fk(p: argparse.ArgumentParser) -> None:
+    p.add_argument("file", nargs="?", help="ASF (then AMC) or BVH file (default: the bundled humanoid)")
+    p.add_argument("amc", nargs="?", help="AMC motion for the ASF (without it: the rest pose)")
+    p.add_argument("--frame", type=int, default=None,
+                   help="the file's frame number (AMC numbering; BVH frames count from 1); default the first")
+    _add_load_args(p)
+    out = p.add_mutually_exclusive_group()
+    out.add_argument("--json", action="store_true", help="print one JSON object")
+    out.add_argument("--csv", action="store_true", help="print CSV: bone,x,y,z")
+
+
+def _cmd_fk(args: argparse.Namespace) -> int:
+    ld = load_inputs(args.file, args.amc, args.scale)
+    sk, motion = ld.skeleton, ld.motion
+    if motion is None:
+        if args.frame is not None:
+            raise ValueError("--frame needs a motion (an AMC file after the ASF, or a BVH file)")
+        pose: Pose = sk.rest_pose()
+        frame = None
+    else:
+        i = frame_index(motion, args.frame)
+        pose = motion.pose(i)
+        assert motion.frame_numbers is not None
+        frame = int(motion.frame_numbers[i])
+    fk = forward_kinematics(sk, pose)
+    if args.json:
+        print_json({
+            "file": ld.file, "amc": ld.amc, "format": ld.fmt, "frame": frame, "units": units_of(sk),
+            "bones": list(sk.names),
+            "end": {n: _vec(fk.end[i]) for i, n in enumerate(sk.names)},
+            "start": {n: _vec(fk.start[i]) for i, n in enumerate(sk.names)},
+        })
+    elif args.csv:
+        w = csv.writer(sys.stdout, lineterminator="\n")
+        w.writerow(["bone", "x", "y", "z"])
+        for i, n in enumerate(sk.names):
+            w.writerow([n, *(repr(float(v)) for v in fk.end[i])])
+    else:
+        what = "rest pose" if frame is None else f"frame {frame}"
+        print(f"end points of every bone, {what} of {ld.amc or ld.file}:")
+        width = max(len(n) for n in sk.names)
+        print(f"{'bone':<{width}} {'x':>12} {'y':>12} {'z':>12}")
+        for i, n in enumerate(sk.names):
+            x, y, z = fk.end[i]
+            print(f"{n:<{width}} {x:12.6f} {y:12.6f} {z:12.6f}")
+    return 0
+
+
+# -- the table of subcommands ---------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Command:
+    """One subcommand: its help line, its arguments and what it does."""
+
+    help: str
+    add_arguments: Callable[[argparse.ArgumentParser], None]
+    run: Callable[[argparse.Namespace], int]
+
+
+COMMANDS: dict[str, Command] = {
+    "info": Command("bones, DOF, frames, units, bounding box and hierarchy", _args_info, _cmd_info),
+    "fk": Command("forward kinematics: every bone's end point for one frame", _args_fk, _cmd_fk),
+}
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="ikteach",
+        description="Inverse kinematics on motion-capture skeletons (ASF/AMC, BVH), taught step by step.",
+    )
+    parser.add_argument("--version", action="version", version=f"%(prog)s {_version()}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+    for name, cmd in COMMANDS.items():
+        p = sub.add_parser(name, help=cmd.help, description=cmd.help)
+        cmd.add_arguments(p)
+        p.set_defaults(_run=cmd.run)
+    return parser
+
+
+def _version() -> str:
+    from . import __version__
+
+    return __version__
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line; returns the exit status (0 ok, 2 for a user error)."""
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # --help / --version (0) or a usage error (2), already printed
+        return exc.code if isinstance(exc.code, int) else (0 if exc.code is None else EXIT_USER_ERROR)
+    try:
+        return int(args._run(args))
+    except (IKTeachError, ValueError) as exc:
+        print(f"ikteach: error: {exc}", file=sys.stderr)
+        return EXIT_USER_ERROR
+    except BrokenPipeError:  # e.g. `ikteach fk ... | head`
+        return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
