@@ -51,7 +51,7 @@ def length_unit(sk: Skeleton) -> str:
         return "m" if sk.scale == 1.0 else f"{sk.scale:g} m"
     if sk.fmt == "code":
         return "units"
-    return "file units" if sk.scale == 1.0 else f"{sk.scale:g} × file units"
+    return "file units" if sk.scale == 1.0 else f"file units × {sk.scale:g}"
 
 
 def new_figure(figsize: tuple[float, float] = (6.4, 4.8), dpi: float = 100, pyplot: bool = True) -> Figure:
@@ -122,6 +122,18 @@ def _chain_dof_bones(sk: Skeleton, chain: Any, n_cols: int) -> NDArray[np.intp]:
     if n_cols == sk.n_dof:
         return sk.dof_bone.copy()
     raise ValueError(f"cannot tell which bone each of the {n_cols} Jacobian columns belongs to; pass pivots=")
+
+
+def _targets(target: ArrayLike | None) -> NDArray[np.float64] | None:
+    """Target point(s) as ``(k, 3)`` (one row per effector), or ``None``."""
+    if target is None:
+        return None
+    t = np.asarray(target, dtype=float)
+    if t.shape == (3,):
+        t = t[None]
+    if t.ndim != 2 or t.shape[1] != 3:
+        raise ValueError(f"a target is (x, y, z) or one such row per effector, got shape {t.shape}")
+    return t.copy()
 
 
 def _segments(a: NDArray[np.float64], b: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -211,7 +223,7 @@ class SkeletonArtist:
         self.fig = ax.figure
         ax.view_init(elev=elev, azim=azim, vertical_axis="y")
         ax.computed_zorder = False
-        self.target: NDArray[np.float64] | None = None if target is None else np.asarray(target, float).reshape(3)
+        self.target: NDArray[np.float64] | None = _targets(target)
         self._chain_bones, self.end_bone = _chain_info(sk, chain)
         self.chain = chain
         self._show_error = False
@@ -277,6 +289,10 @@ class SkeletonArtist:
         self._chain_idx = np.array(sorted(cset), dtype=np.intp)
         self._other_idx = np.array([i for i in range(self.sk.n_bones) if i not in cset], dtype=np.intp)
         self._end_idx = self.sk.index(self.end_bone) if self.end_bone is not None else None
+        effs = getattr(self.chain, "effectors", None)
+        if effs is None:
+            effs = [self.end_bone] if self.end_bone is not None else []
+        self._eff_idx = np.array([self.sk.index(b) for b in effs], dtype=np.intp)
 
     def set_chain(self, chain: Any) -> None:
         """Highlight another chain (``ikteach.Chain``, ``(start, end)`` or bone names) and redraw data."""
@@ -295,7 +311,7 @@ class SkeletonArtist:
         if bounds is None:
             lo, hi = self.fk.bounding_box()
             if self.target is not None:
-                lo, hi = np.minimum(lo, self.target), np.maximum(hi, self.target)
+                lo, hi = np.minimum(lo, self.target.min(0)), np.maximum(hi, self.target.max(0))
         else:
             lo, hi = (np.asarray(b, dtype=float).reshape(3) for b in bounds)
         lo, hi = np.minimum(lo, hi), np.maximum(lo, hi)
@@ -343,14 +359,14 @@ class SkeletonArtist:
         """
         self.theta = _theta(self.sk, pose)
         if target is not None:
-            self.target = np.asarray(target, dtype=float).reshape(3)
+            self.target = _targets(target)
         if title is not None:
             self.title.set_text(title)
         self.fk = forward_kinematics(self.sk, self.theta)
         self._move(J)
 
     def set_target(self, target: ArrayLike | None) -> None:
-        self.target = None if target is None else np.asarray(target, dtype=float).reshape(3)
+        self.target = _targets(target)
         self._move()
 
     def _move(self, J: ArrayLike | None = None) -> None:
@@ -361,11 +377,12 @@ class SkeletonArtist:
         ci = self._connector_idx
         self._set(L["connectors"], _segments(st[self.sk.parent[ci]], st[ci]))
         self._set(L["pivots"], st[self._chain_idx])
-        e = self.end_point
-        self._set(L["end"], np.empty((0, 3)) if e is None else e[None])
-        self._set(L["target"], np.empty((0, 3)) if self.target is None else self.target[None])
-        if e is not None and self.target is not None:
-            self._set(L["error"], np.stack([e, self.target]))
+        ends = en[self._eff_idx]
+        self._set(L["end"], ends)
+        self._set(L["target"], np.empty((0, 3)) if self.target is None else self.target)
+        if len(ends) and self.target is not None:
+            k = min(len(ends), len(self.target))
+            self._set(L["error"], _segments(ends[:k], self.target[:k]))
         else:
             self._set(L["error"], np.empty((0, 3)))
         L["error"].set_visible(self._show_error)
