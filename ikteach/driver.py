@@ -36,6 +36,7 @@ REASONS = {
     "converged": "the end point is within tol of the target",
     "max_iter": "stopped after max_iter iterations without reaching tol",
     "stalled": "the pose stopped changing before reaching tol (a local minimum or too small a step)",
+    "diverged": "the error grew and did not come back down (the step is too large for this method?)",
     "unreachable": "the target is beyond the chain's reach; the pose found is the closest one",
     "limits": "the joint limits hold the chain away from the target",
     "singular": "the solver's formula does not exist at this Jacobian",
@@ -116,68 +117,47 @@ def resolve_chain(sk: Skeleton, chain: Chain | None, start: str | None, end: str
 
 
 def _ccd_sweep(kin: ChainKinematics, q: Array, target: Array, lo: Array, hi: Array, limits: bool) -> Array:
-    """One CCD sweep: each DOF from the end of the chain to its start, set exactly to the angle
-    (about its world axis ``a``, through its pivot ``p``) that brings the effectors closest to
-    their targets: ``δ = atan2(Σ a·(r_e × r_t), Σ r_e⊥·r_t⊥)`` over effectors."""
+    """One CCD sweep (Wang & Chen 1991; Buss 2004, §6): each DOF from the end of the chain to its
+    start is set exactly to the angle (about its world axis ``a``, through its pivot ``p``) that
+    brings the effectors closest to their targets::
+
+        δ = atan2(Σ_l a·(r_e × r_t), Σ_l r_e⊥·r_t⊥),   r_e = x_l − p,  r_t = t_l − p
+
+    (``⊥``: the part perpendicular to ``a``); a translation DOF moves by the mean error along its
+    axis."""
     q = q.copy()
-    cols = list(range(kin.n_dof))
-    for c in reversed(cols):
-        x, J = kin.evaluate(q)
-        assert J is not None
-        Jc = J[:, c].reshape(-1, 3)
-        if not np.any(Jc):
-            continue
-        name, dof = kin.chain.dof_names[c]
-        if dof.startswith("t"):
-            a = Jc[0] / np.linalg.norm(Jc[0])
-            delta = float(np.mean((target - x) @ a))
-        else:
-            # recover axis and pivot: column = a × (x − p); use the DOF's geometry from the steps
-            a, p = _axis_pivot(kin, q, c)
+    drives = kin._prog.drives_py
+    for c in reversed(range(kin.n_dof)):
+        xs, axes, taxes, P = kin.frames(q)
+        hit = [(s, a) for cc, s, a in axes if cc == c]
+        if hit:
+            s, a_t = hit[0]
+            a = np.array(a_t)
+            p = np.array(P[s])
             num = den = 0.0
-            for xl, tl, jl in zip(x, target, Jc, strict=False):
-                if not np.any(jl):
+            for l, (xl, tl) in enumerate(zip(xs, target, strict=True)):
+                if not drives[s][l]:
                     continue
-                re = xl - p
+                re = np.array(xl) - p
                 rt = tl - p
                 re = re - (re @ a) * a
                 rt = rt - (rt @ a) * a
                 num += float(a @ np.cross(re, rt))
                 den += float(re @ rt)
             delta = math.atan2(num, den)
+        else:
+            s, a_t = next((s, a) for cc, s, a in taxes if cc == c)
+            a = np.array(a_t)
+            ls = [l for l in range(len(xs)) if drives[s][l]]
+            delta = float(np.mean([(target[l] - np.array(xs[l])) @ a for l in ls])) if ls else 0.0
         q[c] += delta
         if limits:
             q[c] = min(max(q[c], lo[c]), hi[c])
     return q
 
 
-def _axis_pivot(kin: ChainKinematics, q: Array, c: int) -> tuple[Array, Array]:
-    """World axis and pivot of chain column ``c`` (from two Jacobian evaluations' geometry)."""
-    # the Jacobian column is a × (x − p) for every effector; recompute a and p directly
-    lead_q = np.asarray(q, dtype=float)
-    Ws: list[Array] = []
-    Ps: list[Array] = []
-    eye = np.eye(3)
-    from .rotation import axis_rotation
-    for st in kin.steps:
-        Wp = Ws[st.parent] if st.parent >= 0 else eye
-        Pp = Ps[st.parent] if st.parent >= 0 else np.zeros(3)
-        t = st.offset.copy()
-        for ax, cc, k in st.trans:
-            t[ax] += lead_q[cc] if cc >= 0 else kin.theta[k]
-        P = Pp + Wp @ t
-        if st.L_fixed is not None:
-            W = Wp @ st.L_fixed
-        else:
-            G = Wp @ st.C
-            for ax, cc, k in st.rot:
-                if cc == c:
-                    return G[:, ax].copy(), P
-                G = G @ axis_rotation(ax, lead_q[cc] if cc >= 0 else kin.theta[k])
-            W = G @ st.Cinv
-        Ws.append(W)
-        Ps.append(P)
-    raise ValueError(f"column {c} is not a rotation of this chain")  # pragma: no cover
+def _norm(v: Array) -> float:
+    return math.sqrt(float(v.ravel() @ v.ravel()))
 
 
 def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain: Chain | None = None, *,
@@ -187,7 +167,8 @@ def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain:
           clamp_angle: float | None = None, limits: bool = False, record_poses: bool = False,
           secondary: Callable[[Array], Array] | None = None,
           jacobian: Callable[[Skeleton, Array, Chain], Array] | None = None,
-          stall_tol: float = 1e-12, patience: int = 20, **params: Any) -> IKResult:
+          stall_tol: float = 1e-12, patience: int | None = 20, window: int = 5,
+          progress_tol: float = 1e-3, **params: Any) -> IKResult:
     """Solve IK: move the chain's DOF so that its end point(s) reach ``target``.
 
     Parameters
@@ -204,13 +185,21 @@ def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain:
     record_poses : keep every iteration's pose (for animations).
     secondary : ``φ(θ_chain) → Δθ`` wish for ``pinv_nullspace`` (projected into the null space).
     jacobian : your own ``J(sk, theta, chain)`` in place of the analytic one (for experiments).
+    stall_tol : "the pose stopped changing": ``|Δθ| ≤ stall_tol · (1 + |θ|)`` (radians).
+    patience : stop after this many iterations without a new lowest error (``stalled``, or
+        ``diverged`` when the error ends above where it started); ``None`` runs to ``max_iter``, so
+        an oscillating or diverging step size shows in full in the history.
+    window, progress_tol : only for a target beyond the chain's reach (farther than
+        ``chain.reach`` from its first pivot): stop as ``unreachable`` once the error fell by less
+        than ``progress_tol · |e|`` over the last ``window`` iterations, or is within ``tol`` of
+        the lower bound ``|t − p_0| − reach`` (the chain stretched out, pointing at the target).
     **params : passed to the rule (``tol`` is reserved for the driver; use ``pinv_tol=``).
 
     Returns
     -------
     IKResult
         Its ``pose`` is the best pose seen and ``reason`` one of ``converged``, ``max_iter``,
-        ``stalled``, ``unreachable``, ``limits``, ``singular``, ``numerical``.
+        ``stalled``, ``diverged``, ``unreachable``, ``limits``, ``singular``, ``numerical``.
     """
     t0 = time.perf_counter()
     ch = resolve_chain(sk, chain, start, end)
@@ -242,50 +231,47 @@ def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain:
     lo, hi = ch.lower, ch.upper
     if limits:
         q = np.clip(q, lo, hi)
-    x, _ = kin.evaluate(q, jac=False)
+    use_rule = not (mname == "ccd" and rule is None)
+    own_jac = jacobian is not None
+    x, J = kin.point_jacobian(q, jac=use_rule and not own_jac)
     n_end = len(ch.ends)
-    tgt_in = np.array(target, dtype=float) if not isinstance(target, np.ndarray) else target
+    tgt_in = target if isinstance(target, np.ndarray) else _as_array(target)
     if ch.pinned and np.shape(tgt_in) in ((3,), (n_end, 3)) and np.shape(tgt_in) != (ch.n_effectors, 3):
-        t_end = check_target(tgt_in, n_end)
-        t = np.concatenate([t_end, x[n_end:]], axis=0)
+        t = np.concatenate([check_target(tgt_in, n_end), x[n_end:]], axis=0)
     else:
         t = check_target(tgt_in, ch.n_effectors)
 
     # reachability: distance from the first pivot against the chain's reach (no root translation)
-    fk_pivot = kin.full_theta(q)
-    from .fk import forward_kinematics
-    pivot = forward_kinematics(sk, fk_pivot).start_of(ch.first_pivot)
-    beyond = (not ch.root_translation) and bool(np.linalg.norm(t[0] - pivot) > ch.reach * (1 + 1e-9))
+    gap = -math.inf  # lower bound of |e| for a target beyond reach
+    if not ch.root_translation:
+        gap = _norm(t[0] - kin.pivot(ch.first_pivot)) - ch.reach
+    beyond = gap > ch.reach * 1e-9
 
-    errs = [float(np.linalg.norm(t - x))]
+    err = _norm(t - x)
+    errs = [err]
     dnorms: list[float] = []
     poses = [kin.full_theta(q)] if record_poses else None
     effs = [x.copy()] if record_poses else None
-    best_q, best_err = q.copy(), errs[0]
+    best_q, best_err = q, err
     reason = "max_iter"
     message = ""
     since_best = 0
     it = 0
     while True:
-        if errs[-1] < tol:
+        if err < tol:
             reason = "converged"
             break
         if it >= max_iter:
-            reason = "max_iter"
+            reason = "unreachable" if beyond else "max_iter"
             break
-        if mname == "ccd" and rule is None:
+        if not use_rule:
             q_new = _ccd_sweep(kin, q, t, lo, hi, limits)
         else:
-            if jacobian is not None:
-                J = np.asarray(jacobian(sk, kin.full_theta(q), ch), dtype=float)
-            else:
-                _, J = kin.evaluate(q)
-            assert J is not None
+            if own_jac:
+                J = np.asarray(jacobian(sk, kin.full_theta(q), ch), dtype=float)  # type: ignore[misc]
             e = (t - x).reshape(-1)
-            if clamp_error is not None:
-                ne = float(np.linalg.norm(e))
-                if ne > clamp_error:
-                    e = e * (clamp_error / ne)
+            if clamp_error is not None and err > clamp_error:
+                e = e * (clamp_error / err)
             kw = dict(params)
             if secondary is not None:
                 kw["phi"] = np.asarray(secondary(q), dtype=float)
@@ -299,7 +285,8 @@ def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain:
             if not np.all(np.isfinite(dq)):
                 reason, message = "numerical", "the solver returned NaN or inf"
                 break
-            dq = step * dq
+            if step != 1.0:
+                dq = step * dq
             if clamp_angle is not None:
                 mx = float(np.max(np.abs(dq)))
                 if mx > clamp_angle:
@@ -307,12 +294,12 @@ def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain:
             q_new = q + dq
             if limits:
                 q_new = np.clip(q_new, lo, hi)
-        moved = float(np.linalg.norm(q_new - q))
+        moved = _norm(q_new - q)
         dnorms.append(moved)
         q = q_new
         it += 1
-        x, _ = kin.evaluate(q, jac=False)
-        err = float(np.linalg.norm(t - x))
+        x, J = kin.point_jacobian(q, jac=use_rule and not own_jac)
+        err = _norm(t - x)
         if not math.isfinite(err):
             reason, message = "numerical", "the pose became non-finite"
             break
@@ -321,20 +308,37 @@ def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain:
             poses.append(kin.full_theta(q))  # type: ignore[union-attr]
             effs.append(x.copy())  # type: ignore[union-attr]
         if err < best_err * (1 - 1e-9) - 1e-15:
-            best_err, best_q = err, q.copy()
+            best_err, best_q = err, q
             since_best = 0
         else:
             since_best += 1
-        if err >= tol and (moved <= stall_tol * (1 + float(np.linalg.norm(q))) or since_best >= patience):
+        if err < tol:
+            continue
+        if beyond and (err - gap < tol or (it >= window and errs[-1 - window] - err <= progress_tol * err)):
+            reason = "unreachable"
+            break
+        if moved <= stall_tol * (1 + _norm(q)) or (patience is not None and since_best >= patience):
             at_limit = limits and bool(np.any((q <= lo + 1e-12) | (q >= hi - 1e-12)))
-            reason = "unreachable" if beyond else ("limits" if at_limit else "stalled")
+            if beyond:
+                reason = "unreachable"
+            elif at_limit:
+                reason = "limits"
+            elif err > errs[0]:
+                reason = "diverged"
+            else:
+                reason = "stalled"
             break
     if reason == "converged":
-        best_q, best_err = q, errs[-1]
+        best_q, best_err = q, err
     final = kin.full_theta(best_q)
     hist = IKHistory(np.array(errs), np.array(dnorms), None if poses is None else np.array(poses),
                      None if effs is None else np.array(effs))
-    if reason == "max_iter" and beyond:
-        reason = "unreachable"
     return IKResult(Pose(sk, final), reason == "converged", reason, it, float(best_err), hist, t, ch, mname,
                     time.perf_counter() - t0, message or REASONS[reason])
+
+
+def _as_array(target: ArrayLike) -> Any:
+    try:
+        return np.array(target, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"target must be numbers (x, y, z), got {target!r}") from None

@@ -14,13 +14,14 @@ Transpose, Pseudoinverse and Damped Least Squares methods* (2004), §2.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .chain import Chain
-from .fk import forward_kinematics, local_rotations
+from .fk import forward_kinematics
 from .rotation import axis_rotation
 from .skeleton import Pose, Skeleton
 
@@ -43,38 +44,47 @@ class ChainKinematics:
     """FK of the effectors and the analytic Jacobian as functions of the chain DOF ``q`` only.
 
     Built once for a chain and a base pose (the DOF outside the chain stay as in ``theta``); then
-    :meth:`evaluate` gives effector points ``x`` ``(…, n_eff, 3)`` and ``J`` ``(…, 3·n_eff, n_dof)``
-    for any batch of ``q`` ``(…, n_dof)``. Only the bones between the root and the effectors are
-    visited.
+
+    * :meth:`evaluate` gives effector points ``x`` ``(…, n_eff, 3)`` and ``J`` ``(…, 3·n_eff, n_dof)``
+      for any batch of ``q`` ``(…, n_dof)`` (array code, one pass over the bones);
+    * :meth:`point_jacobian` does the same for one ``q`` in plain float arithmetic, the fast path
+      of :func:`ikteach.solve` (for chains of a few bones, NumPy's per-call overhead of about a
+      microsecond costs more than the 3×3 arithmetic itself).
+
+    Only the bones between the root and the effectors are visited, and bones above the first
+    chain DOF (whose pose cannot change) are computed once, here.
     """
 
     def __init__(self, chain: Chain, theta: ArrayLike) -> None:
-        sk = chain.skeleton
         theta = np.array(theta, dtype=float)
         self.chain = chain
         self.theta = theta
-        col = {int(k): j for j, k in enumerate(chain.dof)}
-        eff = [sk.index(b) for b in chain.effectors]
-        need: set[int] = set()
-        for i in eff:
-            while i >= 0:
-                need.add(i)
-                i = int(sk.parent[i])
-        order = sorted(need)  # topological order = index order
-        pos = {b: n for n, b in enumerate(order)}
-        L0 = local_rotations(sk, theta)
-        steps = []
-        for b in order:
-            rot = tuple((int(ax), col.get(int(k), -1), int(k)) for ax, k in zip(sk.rot_axes[b], sk.rot_idx[b], strict=False))
-            trans = tuple((int(ax), col.get(int(k), -1), int(k)) for ax, k in zip(sk.trans_axes[b], sk.trans_idx[b], strict=False))
-            moving = any(c >= 0 for _, c, _ in rot)
-            drives = np.array([sk.names[b] in sk.ancestors(sk.names[e]) for e in eff])
-            steps.append(_Step(b, pos.get(int(sk.parent[b]), -1), sk.offset[b], sk.vector[b], sk.C[b], sk.Cinv[b],
-                               None if moving else L0[b], rot, trans, drives))
-        self.steps = steps
-        self.eff_steps = [pos[i] for i in eff]
+        prog = _program(chain)
+        self.steps: list[_Step] = prog.steps
+        self.eff_steps = prog.eff_steps
         self.n_dof = chain.n_dof
-        self.n_eff = len(eff)
+        self.n_eff = len(prog.eff_steps)
+        self._prog = prog
+        # the constant part: local rotations of bones whose rotation does not move, and the world
+        # frames of the bones above every chain DOF (W, P fixed for the whole solve)
+        sk = chain.skeleton
+        self.step_of = prog.step_of
+        self._th = theta.tolist()
+        L0 = {}
+        fixed = dict(prog.static_rot)  # bones without rotational DOF: L = C C⁻¹ = I
+        for s in prog.fixed_rot:
+            if s in fixed:
+                L0[s] = np.eye(3)
+                continue
+            L0[s] = _local_rotation(sk, self.steps[s].bone, theta)
+            fixed[s] = _to_cols(L0[s])
+        self._L0 = L0
+        self._fixed = fixed
+        Wc: dict[int, tuple] = {}
+        Pc: dict[int, tuple] = {}
+        for s in prog.constant:
+            _step_py(prog.py[s], self._fixed.get(s), Wc, Pc, None, self._th, None, None)
+        self._Wc, self._Pc = Wc, Pc
 
     def full_theta(self, q: ArrayLike) -> NDArray[np.float64]:
         """``theta`` with the chain DOF replaced by ``q`` (``(…, sk.n_dof)``)."""
@@ -83,6 +93,65 @@ class ChainKinematics:
         th[..., self.chain.dof] = q
         return th
 
+    # -- one pose, plain floats ---------------------------------------------------------------
+    def frames(self, q: ArrayLike, jac: bool = True) -> tuple[list, list, list, dict]:
+        """Floats for one ``q``: effector points ``xs``, rotation ``axes`` ``[(column, step, a)]``,
+        translation axes ``[(column, step, a)]`` and the pivots ``P`` (``{step: start}``).
+
+        ``W = W_p C R(o_0) R(o_1) R(o_2) C⁻¹``: multiplying by an elementary rotation about axis
+        ``k`` mixes only the two other columns, and each axis ``a`` is read off as a column on the
+        way (DESIGN.md §2).
+        """
+        qs = q.tolist() if isinstance(q, np.ndarray) else [float(v) for v in q]  # type: ignore[union-attr]
+        prog = self._prog
+        W = dict(self._Wc)
+        P = dict(self._Pc)
+        axes: list | None = [] if jac else None
+        taxes: list | None = [] if jac else None
+        for s in prog.moving:
+            _step_py(prog.py[s], self._fixed.get(s), W, P, qs, self._th, axes, taxes)
+        xs = []
+        for s in prog.eff_steps:
+            Ws, Ps, v = W[s], P[s], prog.py[s][2]
+            c0, c1, c2 = Ws
+            xs.append((Ps[0] + c0[0] * v[0] + c1[0] * v[1] + c2[0] * v[2],
+                       Ps[1] + c0[1] * v[0] + c1[1] * v[1] + c2[1] * v[2],
+                       Ps[2] + c0[2] * v[0] + c1[2] * v[1] + c2[2] * v[2]))
+        return xs, axes or [], taxes or [], P
+
+    def point_jacobian(self, q: ArrayLike, jac: bool = True
+                       ) -> tuple[NDArray[np.float64], NDArray[np.float64] | None]:
+        """``x`` ``(n_eff, 3)`` and ``J`` ``(3·n_eff, n_dof)`` (or ``None``) for one ``q`` ``(n_dof,)``.
+
+        The same numbers as :meth:`evaluate`, on floats (:meth:`frames`), with
+        ``∂x_l/∂θ_k = a_k × (x_l − p_i)`` for the bones that drive effector ``l``.
+        """
+        xs, axes, taxes, P = self.frames(q, jac)
+        x = np.array(xs)
+        if not jac:
+            return x, None
+        rows = [[0.0] * self.n_dof for _ in range(3 * self.n_eff)]
+        drives = self._prog.drives_py
+        for col, s, a in axes:
+            ps = P[s]
+            for l, xl in enumerate(xs):
+                if drives[s][l]:
+                    r0, r1, r2 = xl[0] - ps[0], xl[1] - ps[1], xl[2] - ps[2]
+                    rows[3 * l][col] = a[1] * r2 - a[2] * r1
+                    rows[3 * l + 1][col] = a[2] * r0 - a[0] * r2
+                    rows[3 * l + 2][col] = a[0] * r1 - a[1] * r0
+        for col, s, a in taxes:
+            for l in range(self.n_eff):
+                if drives[s][l]:
+                    rows[3 * l][col], rows[3 * l + 1][col], rows[3 * l + 2][col] = a
+        return x, np.array(rows)
+
+    def pivot(self, bone: str) -> NDArray[np.float64]:
+        """World position of ``bone``'s pivot (its start) at the base pose (chain DOF as in ``theta``)."""
+        s = self.step_of[self.chain.skeleton.index(bone)]
+        return np.array(self.frames(self.theta[self.chain.dof], jac=False)[3][s])
+
+    # -- any batch of poses, array code ----------------------------------------------------------
     def evaluate(self, q: ArrayLike, jac: bool = True) -> tuple[NDArray[np.float64], NDArray[np.float64] | None]:
         """Effector points ``x`` ``(…, n_eff, 3)`` and, if ``jac``, ``J`` ``(…, 3·n_eff, n_dof)``."""
         q = np.asarray(q, dtype=float)
@@ -101,8 +170,8 @@ class ChainKinematics:
                 if c >= 0 and jac:
                     taxes.append((s, c, Wp[..., :, ax]))
             P = Pp + np.einsum("...ij,...j->...i", Wp, t)
-            if st.L_fixed is not None:
-                W = Wp @ st.L_fixed
+            if s in self._L0:
+                W = Wp @ self._L0[s]
             else:
                 G = Wp @ st.C
                 for ax, c, k in st.rot:
@@ -119,15 +188,151 @@ class ChainKinematics:
         J = np.zeros(lead + (3 * self.n_eff, self.n_dof))
         for s, c, a in axes:
             st = self.steps[s]
-            for l, _s_eff in enumerate(self.eff_steps):
+            for l in range(self.n_eff):
                 if st.drives[l]:
-                    J[..., 3 * l:3 * l + 3, c] = np.cross(a, x[..., l, :] - Ps[s])
+                    J[..., 3 * l:3 * l + 3, c] = _cross(a, x[..., l, :] - Ps[s])
         for s, c, a in taxes:
             st = self.steps[s]
             for l in range(self.n_eff):
                 if st.drives[l]:
                     J[..., 3 * l:3 * l + 3, c] = a
         return x, J
+
+
+def _cross(a: NDArray[np.float64], b: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``a × b`` over the last axis (cheaper than ``np.cross`` for small arrays)."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
+
+
+def _local_rotation(sk: Skeleton, b: int, theta: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``L_b = C_b M_b C_b⁻¹`` for one bone at ``theta``."""
+    M = np.eye(3)
+    for ax, k in zip(sk.rot_axes[b], sk.rot_idx[b], strict=True):
+        M = M @ axis_rotation(int(ax), theta[k])
+    return sk.C[b] @ M @ sk.Cinv[b]
+
+
+def _to_cols(R: NDArray[np.float64]) -> tuple:
+    """A 3×3 matrix as a tuple of its three columns (tuples of floats)."""
+    return tuple(tuple(float(v) for v in R[:, j]) for j in range(3))
+
+
+_IDENTITY_COLS = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))
+_ZERO = (0.0, 0.0, 0.0)
+
+
+def _mm(A: tuple, B: tuple) -> tuple:
+    """``A @ B`` for matrices stored as column tuples."""
+    a0, a1, a2 = A
+    return tuple((a0[0] * b[0] + a1[0] * b[1] + a2[0] * b[2],
+                  a0[1] * b[0] + a1[1] * b[1] + a2[1] * b[2],
+                  a0[2] * b[0] + a1[2] * b[1] + a2[2] * b[2]) for b in B)
+
+
+def _step_py(st: tuple, L_fixed: tuple | None, W: dict, P: dict, q: list | None, th: list,
+             axes: list | None, taxes: list | None) -> None:
+    """One bone of :meth:`ChainKinematics.point_jacobian`: fill ``W[s]``, ``P[s]``, collect axes.
+
+    ``start = start_p + W_p (t + τ)``; ``W = W_p C R(o_0) … C⁻¹`` (``G R_k`` changes only the
+    columns ``i = k+1``, ``j = k+2`` (mod 3): ``g_i ← c g_i + s g_j``, ``g_j ← c g_j − s g_i``).
+    """
+    s, parent, _v, off, trans, C, Cinv, rot = st
+    Wp = W[parent] if parent >= 0 else _IDENTITY_COLS
+    Pp = P[parent] if parent >= 0 else _ZERO
+    t0, t1, t2 = off
+    if trans:
+        t = [t0, t1, t2]
+        for ax, c, k in trans:
+            if c >= 0 and q is not None:
+                t[ax] += q[c]
+                if taxes is not None:
+                    taxes.append((c, s, Wp[ax]))
+            else:
+                t[ax] += th[k]
+        t0, t1, t2 = t
+    w0, w1, w2 = Wp
+    P[s] = (Pp[0] + w0[0] * t0 + w1[0] * t1 + w2[0] * t2,
+            Pp[1] + w0[1] * t0 + w1[1] * t1 + w2[1] * t2,
+            Pp[2] + w0[2] * t0 + w1[2] * t1 + w2[2] * t2)
+    if L_fixed is not None:
+        W[s] = _mm(Wp, L_fixed)
+        return
+    g = list(_mm(Wp, C) if C is not None else Wp)
+    for ax, i, j, c, k in rot:
+        if c >= 0 and q is not None:
+            ang = q[c]
+            if axes is not None:
+                axes.append((c, s, g[ax]))
+        else:
+            ang = th[k]
+        cs, sn = math.cos(ang), math.sin(ang)
+        gi, gj = g[i], g[j]
+        g[i] = (gi[0] * cs + gj[0] * sn, gi[1] * cs + gj[1] * sn, gi[2] * cs + gj[2] * sn)
+        g[j] = (gj[0] * cs - gi[0] * sn, gj[1] * cs - gi[1] * sn, gj[2] * cs - gi[2] * sn)
+    W[s] = tuple(g) if Cinv is None else _mm(tuple(g), Cinv)
+
+
+@dataclass(frozen=True)
+class _Program:
+    steps: list[_Step]
+    eff_steps: list[int]
+    fixed_rot: list[int]      # steps whose rotation no chain DOF moves
+    static_rot: dict[int, tuple]  # steps without any rotational DOF (L = I)
+    constant: list[int]       # steps whose W and P no chain DOF moves (above the chain)
+    moving: list[int]         # the others, in order
+    py: list[tuple]           # per step, the float form used by _step_py
+    drives_py: list[list[bool]]
+    step_of: dict[int, int]   # bone index -> step
+
+
+def _program(chain: Chain) -> _Program:
+    """The pose-independent structure of a chain's kinematics (cached on the chain)."""
+    cached = getattr(chain, "_kin_program", None)
+    if cached is not None:
+        return cached
+    sk = chain.skeleton
+    col = {int(k): j for j, k in enumerate(chain.dof)}
+    eff = [sk.index(b) for b in chain.effectors]
+    need: set[int] = set()
+    for i in eff:
+        while i >= 0:
+            need.add(i)
+            i = int(sk.parent[i])
+    order = sorted(need)  # topological order = index order
+    pos = {b: n for n, b in enumerate(order)}
+    anc_sets = [set(sk.ancestors(sk.names[e])) for e in eff]
+    steps: list[_Step] = []
+    fixed_rot: list[int] = []
+    constant: list[int] = []
+    moving: list[int] = []
+    py: list[tuple] = []
+    for s, b in enumerate(order):
+        rot = tuple((int(ax), col.get(int(k), -1), int(k)) for ax, k in zip(sk.rot_axes[b], sk.rot_idx[b], strict=True))
+        trans = tuple((int(ax), col.get(int(k), -1), int(k))
+                      for ax, k in zip(sk.trans_axes[b], sk.trans_idx[b], strict=True))
+        drives = np.array([sk.names[b] in a for a in anc_sets])
+        parent = pos.get(int(sk.parent[b]), -1)
+        st = _Step(b, parent, sk.offset[b], sk.vector[b], sk.C[b], sk.Cinv[b], None, rot, trans, drives)
+        steps.append(st)
+        rot_moves = any(c >= 0 for _, c, _ in rot)
+        own_moves = rot_moves or any(c >= 0 for _, c, _ in trans)
+        if not rot_moves:
+            fixed_rot.append(s)
+        if own_moves or (parent >= 0 and parent in moving):
+            moving.append(s)
+        else:
+            constant.append(s)
+        C = None if np.allclose(sk.C[b], np.eye(3), rtol=0, atol=0) else _to_cols(sk.C[b])
+        Cinv = None if C is None else _to_cols(sk.Cinv[b])
+        py.append((s, parent, tuple(float(v) for v in sk.vector[b]), tuple(float(v) for v in sk.offset[b]),
+                   trans, C, Cinv, tuple((ax, (ax + 1) % 3, (ax + 2) % 3, c, k) for ax, c, k in rot)))
+    static = {s: _IDENTITY_COLS for s in fixed_rot if not steps[s].rot}
+    prog = _Program(steps, [pos[i] for i in eff], fixed_rot, static, constant, moving, py,
+                    [[bool(v) for v in st.drives] for st in steps], pos)
+    chain._kin_program = prog  # type: ignore[attr-defined]
+    return prog
 
 
 def _theta(sk: Skeleton, pose: Pose | ArrayLike) -> NDArray[np.float64]:

@@ -16,6 +16,7 @@ Levenberg–Marquardt method*, IEEE T-RO 27(5) (2011).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from typing import Any, Protocol
 
@@ -34,6 +35,39 @@ class SolverRule(Protocol):
 
 class SingularJacobianError(IKTeachError, np.linalg.LinAlgError):
     """The method's formula does not exist at this ``J`` (e.g. ``J Jᵀ`` is singular)."""
+
+
+def solve_damped(J: Array, e: Array, d: float) -> Array:
+    """``y = (J Jᵀ + d I)⁻¹ e``, the ``m × m`` solve shared by DLS and LM (``d ≥ 0``, length²).
+
+    For one effector (``m = 3``) it is Cramer's rule on floats — the same numbers as
+    ``numpy.linalg.solve`` without its per-call overhead; otherwise ``numpy.linalg.solve``.
+    Raises :class:`numpy.linalg.LinAlgError` when the matrix is singular.
+    """
+    A = J @ J.T
+    if A.shape == (3, 3):
+        (a00, a01, a02), (_, a11, a12), (_, _, a22) = A.tolist()
+        a00 += d
+        a11 += d
+        a22 += d
+        e0, e1, e2 = e.tolist()
+        # cofactors of the symmetric matrix
+        c00 = a11 * a22 - a12 * a12
+        c01 = a02 * a12 - a01 * a22
+        c02 = a01 * a12 - a02 * a11
+        det = a00 * c00 + a01 * c01 + a02 * c02
+        if det == 0.0 or not math.isfinite(det):
+            raise np.linalg.LinAlgError("singular matrix")
+        c11 = a00 * a22 - a02 * a02
+        c12 = a01 * a02 - a00 * a12
+        c22 = a00 * a11 - a01 * a01
+        inv = 1.0 / det
+        return np.array([(c00 * e0 + c01 * e1 + c02 * e2) * inv,
+                         (c01 * e0 + c11 * e1 + c12 * e2) * inv,
+                         (c02 * e0 + c12 * e1 + c22 * e2) * inv])
+    if d:
+        A.flat[:: A.shape[0] + 1] += d
+    return np.linalg.solve(A, e)
 
 
 def transpose(J: Array, e: Array, **_: Any) -> Array:
@@ -106,8 +140,7 @@ def dls(J: Array, e: Array, *, lam: float = 0.1, **_: Any) -> Array:
 
     ``λ`` in length units: larger λ means smaller, smoother steps near singularities.
     """
-    m = J.shape[0]
-    return J.T @ np.linalg.solve(J @ J.T + (lam * lam) * np.eye(m), e)
+    return J.T @ solve_damped(J, e, lam * lam)
 
 
 def dls_svd(J: Array, e: Array, *, lam: float = 0.1, **_: Any) -> Array:
@@ -162,7 +195,7 @@ def lm_chan(J: Array, e: Array, *, lam: float = 1.0, **_: Any) -> Array:
     The damping shrinks as the error does, so the end game is Gauss–Newton fast.
     """
     Ek = 0.5 * float(e @ e)
-    return J.T @ np.linalg.solve(J @ J.T + (lam * Ek) * np.eye(J.shape[0]), e)
+    return J.T @ solve_damped(J, e, lam * Ek)
 
 
 def lm_sugihara(J: Array, e: Array, *, wbar: float = 1e-3, **_: Any) -> Array:
@@ -176,7 +209,7 @@ def lm_sugihara(J: Array, e: Array, *, wbar: float = 1e-3, **_: Any) -> Array:
     closest point without blowing up.
     """
     d = 0.5 * float(e @ e) + wbar
-    return J.T @ np.linalg.solve(J @ J.T + d * np.eye(J.shape[0]), e)
+    return J.T @ solve_damped(J, e, d)
 
 
 def pinv_nullspace(J: Array, e: Array, *, phi: Array | None = None, tol: float = 1e-6, **_: Any) -> Array:
