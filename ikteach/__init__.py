@@ -5,6 +5,10 @@ humanoid), compute forward kinematics, build chains and Jacobians, and solve IK.
 """
 
 from .amc import load_amc, save_amc
+from .analysis import (
+    BenchmarkRow, DampingSweep, TrackResult, benchmark, condition_number, damping_sweep, manipulability,
+    random_reachable_targets, singular_values, track,
+)
 from .asf import load_asf, save_asf
 from .builders import planar_arm, serial_chain
 from .bundled import default_paths, load_default
@@ -22,6 +26,8 @@ from .solvers import METHODS, SOLVERS, SingularJacobianError
 __version__ = "0.1.0"
 
 __all__ = [
+    "BenchmarkRow", "DampingSweep", "TrackResult", "benchmark", "condition_number", "damping_sweep", "manipulability",
+    "random_reachable_targets", "singular_values", "track",
     "METHODS", "SOLVERS", "Chain", "CourseSetup", "course_setup", "ChainKinematics", "IKHistory", "IKResult", "SingularJacobianError",
     "effector_points", "jacobian", "numerical_jacobian", "solve", "tree_path",
     "Bone", "BoneNameError", "FKResult", "FrameIndexError", "IKFileError", "IKTeachError", "Motion", "Pose",
