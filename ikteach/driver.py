@@ -171,6 +171,9 @@ def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain:
           progress_tol: float = 1e-3, **params: Any) -> IKResult:
     """Solve IK: move the chain's DOF so that its end point(s) reach ``target``.
 
+    Each iteration takes the error :math:`e = t − e(θ)`, asks the rule for :math:`Δθ(J, e)` and
+    updates :math:`θ ← θ + s · Δθ` (``s = step``), until :math:`|e| < tol` or ``max_iter``.
+
     Parameters
     ----------
     sk, pose : the skeleton and the start pose (``None``: rest pose).
