@@ -38,7 +38,7 @@ from .errors import IKTeachError
 from .fk import forward_kinematics
 from .skeleton import Pose, Skeleton
 
-__all__ = ["ReachPanel", "default_chain_bones", "fmt_number"]
+__all__ = ["ReachPanel", "default_chain_bones", "error_curve_svg", "fmt_number"]
 
 READOUT_CLASS = "ikteach-readout"
 MESSAGE_CLASS = "ikteach-message"
@@ -63,6 +63,62 @@ def default_chain_bones(sk: Skeleton, start: str | None = "lowerback", end: str 
     s = start if start in sk.names and start in anc else (anc[-2] if len(anc) >= 2 else deepest)
     e = end if end in sk.names else deepest
     return str(s), str(e)
+
+
+def error_curve_svg(errors: ArrayLike, tol: float | None = None, unit: str = "m", *, marker: int | None = None,
+                    width: int = 330, height: int = 200, title: str = "error of the last solve") -> str:
+    """``|e_k|`` against iteration ``k`` on a log axis, as a small self-contained SVG (plain ASCII labels).
+
+    ``marker``: the iteration to mark (default the last). Decade ticks are labelled ``1e-3``.
+    """
+    e = np.maximum(np.asarray(errors, dtype=float).reshape(-1), 1e-16)
+    e = e[np.isfinite(e)] if len(e) else e
+    L, R, T, B = 52, 10, 22, 34
+    pw, ph = width - L - R, height - T - B
+    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" '
+           f'viewBox="0 0 {width} {height}" font-family="sans-serif" font-size="10">',
+           f'<text x="{L + pw / 2:.1f}" y="14" text-anchor="middle" font-size="11">{html.escape(title)}</text>',
+           f'<rect x="{L}" y="{T}" width="{pw}" height="{ph}" fill="white" stroke="#444" stroke-width="0.8"/>']
+    ylab = html.escape(f"error |t - x| ({unit})")
+    out.append(f'<text transform="translate(12,{T + ph / 2:.1f}) rotate(-90)" text-anchor="middle">{ylab}</text>')
+    out.append(f'<text x="{L + pw / 2:.1f}" y="{height - 4}" text-anchor="middle">iteration k</text>')
+    if len(e) == 0:
+        out.append(f'<text x="{L + pw / 2:.1f}" y="{T + ph / 2:.1f}" text-anchor="middle" fill="#777">'
+                   "no solve yet</text></svg>")
+        return "".join(out)
+    vals = np.append(e, tol) if tol else e
+    d0 = int(np.floor(np.log10(vals.min()))) - (1 if tol else 0)
+    d1 = max(int(np.ceil(np.log10(vals.max()))), d0 + 1)
+    n = max(len(e) - 1, 1)
+
+    def px(k: float) -> float:
+        return L + pw * k / n
+
+    def py(v: float) -> float:
+        return T + ph * (d1 - np.log10(v)) / (d1 - d0)
+
+    stride = max(1, int(np.ceil((d1 - d0) / 5)))
+    for d in range(d0, d1 + 1, stride):
+        y = py(10.0**d)
+        out.append(f'<line x1="{L}" x2="{L + pw}" y1="{y:.1f}" y2="{y:.1f}" stroke="#e3e3e3"/>')
+        out.append(f'<text x="{L - 4}" y="{y + 3:.1f}" text-anchor="end">1e{d}</text>')
+    xt = np.unique(np.round(np.linspace(0, n, min(n, 5) + 1)).astype(int))
+    for k in xt:
+        out.append(f'<text x="{px(k):.1f}" y="{T + ph + 13}" text-anchor="middle">{k}</text>')
+    if tol:
+        y = py(tol)
+        out.append(f'<line x1="{L}" x2="{L + pw}" y1="{y:.1f}" y2="{y:.1f}" stroke="#666" stroke-dasharray="3,3"/>')
+        out.append(f'<text x="{L + pw - 3}" y="{y - 3:.1f}" text-anchor="end" fill="#666">tol</text>')
+    if len(e) > 1:
+        pts = " ".join(f"{px(k):.1f},{py(v):.1f}" for k, v in enumerate(e))
+    else:
+        pts = f"{px(0):.1f},{py(e[0]):.1f} {px(n):.1f},{py(e[0]):.1f}"
+    out.append(f'<polyline points="{pts}" fill="none" stroke="#1f77b4" stroke-width="1.6"/>')
+    km = len(e) - 1 if marker is None else int(min(max(marker, 0), len(e) - 1))
+    out.append(f'<circle cx="{px(km):.1f}" cy="{py(e[km]):.1f}" r="3.5" fill="#d62728"/>')
+    out.append(f'<text x="{L + 4}" y="{T + 12}" fill="#1f77b4">|e_k|</text>')
+    out.append("</svg>")
+    return "".join(out)
 
 
 def _is_ipympl() -> bool:
@@ -202,60 +258,42 @@ class ReachPanel:
         self.reset_button.on_click(lambda _: self.reset())
         self.play_button.on_click(lambda _: self.play())
         self._write_readout(None)
+        self._show_errors(np.zeros(0))
         self._redraw()
         self.widget = self._layout()
 
     # -- figures --------------------------------------------------------------------------------
     def _make_figures(self, figsize: tuple[float, float], dpi: float, names: bool) -> None:
-        from matplotlib.ticker import LogLocator, MaxNLocator, NullLocator
-
         if self.live:
             import matplotlib.pyplot as plt
 
             with plt.ioff():
                 fig = plt.figure(figsize=figsize, dpi=dpi)
-                efig = plt.figure(figsize=(4.0, 2.5), dpi=dpi)
-            for f in (fig, efig):
-                c = f.canvas
-                for attr, v in (("header_visible", False), ("footer_visible", False), ("toolbar_visible", False),
-                                ("resizable", False)):
-                    if hasattr(c, attr):
-                        setattr(c, attr, v)
+            c = fig.canvas
+            for attr, v in (("header_visible", False), ("footer_visible", False), ("toolbar_visible", False),
+                            ("resizable", False)):
+                if hasattr(c, attr):
+                    setattr(c, attr, v)
         else:
             fig = new_figure(figsize, dpi, pyplot=False)
-            efig = new_figure((4.0, 2.5), dpi, pyplot=False)
         ax = fig.add_subplot(projection="3d")
         self.artist = SkeletonArtist(self.sk, self.pose, ax=ax, chain=self.chain, target=self._good["target"],
                                      lean=True, names=names, bounds=self._view_box(self._good["target"]))
         self.artist.show_error(True)
         self.fig = fig
-        eax = efig.add_subplot()
-        (self.err_line,) = eax.semilogy([0], [1.0], color="C0", lw=1.5, label="|e_k|")
-        (self.err_marker,) = eax.semilogy([0], [1.0], "o", color="C3", ms=5, label="shown")
-        self.tol_line = eax.axhline(self._good["tol"], color="0.4", ls=":", lw=1, label="tol")
-        eax.set_xlabel("iteration k", fontsize=8)
-        eax.set_ylabel(f"error |t − x| ({self.unit})", fontsize=8)
-        eax.set_title("error of the last solve", fontsize=9, y=1.0)
-        eax.yaxis.set_minor_locator(NullLocator())
-        eax.yaxis.set_major_locator(LogLocator(numticks=5))
-        eax.xaxis.set_major_locator(MaxNLocator(5, integer=True))
-        eax.tick_params(labelsize=7)
-        eax.grid(True, alpha=0.3)
-        eax.legend(fontsize=7, loc="upper right")
-        efig.subplots_adjust(left=0.2, right=0.96, bottom=0.2, top=0.88)
-        self.err_ax = eax
-        self.err_fig = efig
         if self.live:
             self.view: Any = fig.canvas
-            self.err_view: Any = efig.canvas
         else:
             self.view = W.Image(format="png", layout=W.Layout(width=f"{int(figsize[0] * dpi)}px"))
-            self.err_view = W.Image(format="png", layout=W.Layout(width=f"{int(4.0 * dpi)}px"))
         self.view.add_class("ikteach-skeleton")
-        self.err_view.add_class("ikteach-error-curve")
+        # the error curve is a small SVG drawn here (a matplotlib 2D axes with log ticks costs
+        # 15-40 ms a redraw, more than the whole skeleton; this costs well under 1 ms)
+        self.error_curve = W.HTML(value="")
+        self.error_curve.add_class("ikteach-error-curve")
+        self.errors: NDArray[np.float64] = np.zeros(0)
 
     def _layout(self) -> W.Widget:
-        right = W.VBox([self.err_view, self.readout, self.message], layout=W.Layout(width="340px"))
+        right = W.VBox([self.error_curve, self.readout, self.message], layout=W.Layout(width="340px"))
         controls = W.HBox([
             W.VBox([self.x, self.y, self.z]),
             W.VBox([self.start_w, self.end_w, self.method_w]),
@@ -274,17 +312,8 @@ class ReachPanel:
 
     # -- drawing --------------------------------------------------------------------------------
     def _show_errors(self, errs: NDArray[np.float64], k: int | None = None) -> None:
-        y = np.maximum(np.asarray(errs, dtype=float), 1e-16)
-        x = np.arange(len(y))
-        self.err_line.set_data(x, y)
-        kk = len(y) - 1 if k is None else k
-        self.err_marker.set_data([kk], [y[kk]])
-        tol = self._good["tol"]
-        self.tol_line.set_ydata([tol, tol])
-        lo = min(float(y.min()), tol) / 3
-        hi = max(float(y.max()), tol) * 3
-        self.err_ax.set_ylim(10 ** np.floor(np.log10(lo)), 10 ** np.ceil(np.log10(hi)))
-        self.err_ax.set_xlim(-0.5, max(len(y) - 1, 1) + 0.5)
+        self.errors = np.asarray(errs, dtype=float)
+        self.error_curve.value = error_curve_svg(self.errors, self._good["tol"], self.unit, marker=k)
 
     def _view_box(self, t: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         lo, hi = forward_kinematics(self.sk, self.pose).bounding_box()
@@ -301,15 +330,13 @@ class ReachPanel:
             self.artist.frame((lo, hi))
 
     def _redraw(self) -> None:
-        """Show the current state: ``draw_idle`` on live canvases (coalesced), else PNG images."""
+        """Show the current state: ``draw_idle`` on a live canvas (coalesced), else a PNG image."""
         if self.live:
             self.fig.canvas.draw_idle()
-            self.err_fig.canvas.draw_idle()
             return
-        for fig, view in ((self.fig, self.view), (self.err_fig, self.err_view)):
-            buf = io.BytesIO()
-            fig.savefig(buf, format="png")
-            view.value = buf.getvalue()
+        buf = io.BytesIO()
+        self.fig.savefig(buf, format="png")
+        self.view.value = buf.getvalue()
 
     def render(self) -> NDArray[np.uint8]:
         """Draw the skeleton view with Agg now and return its pixels ``(h, w, 4)`` (for tests)."""
@@ -524,7 +551,7 @@ class ReachPanel:
             self.player.playing = False
             self.player.max = self.frame_w.max = 0
             self.player.value = self.frame_w.value = 0
-        self._show_errors(np.array([1.0]))
+        self._show_errors(np.zeros(0))
         self._write_readout(None, "reset to the start pose")
         self._redraw()
 
