@@ -100,7 +100,9 @@ html_theme_options = {
     "use_fullscreen_button": False,
     "home_page_in_toc": True,
 }
-html_last_updated_fmt = ""
+html_favicon = "_static/favicon.svg"
+# pydata-sphinx-theme logs a console error on a first visit without a default mode.
+html_context = {"default_mode": "light"}
 
 
 # --- the command-line reference, generated from ikteach.cli.build_parser() --------------------

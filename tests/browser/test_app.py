@@ -1,0 +1,24 @@
+"""The classroom app (``ikteach app``: Voilà) in a real browser: the target slider and a method switch."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from . import contract as C
+from .conftest import Server
+from .reach import check_method_switch, check_target_slider, settle_like_the_page, wait_for_panel
+
+RUN_TIMEOUT_S = 300
+
+
+def test_app_slider_and_method_switch(app_server: Server, page: Any, shoot: Any) -> None:
+    panel = C.make_panel()
+    page.goto(app_server.url, wait_until="commit", timeout=RUN_TIMEOUT_S * 1000)
+    wait_for_panel(page, RUN_TIMEOUT_S)
+    assert page.locator("pre, code").filter(has_text="ReachPanel(").count() == 0, "the app shows code cells"
+    settle_like_the_page(page, panel)
+    shoot(page, "app-start", full_page=True)
+    check_target_slider(page, panel, "x")
+    check_method_switch(page, panel)
+    shoot(page, "app-after", full_page=True)
+    assert page.log.page_errors == [], f"uncaught exceptions in the app: {page.log.page_errors}"
