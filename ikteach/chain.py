@@ -119,10 +119,13 @@ class Chain:
     @property
     def first_pivot(self) -> str:
         """The movable bone nearest the root on the path to the first end (its start is the pivot)."""
-        anc = self.skeleton.ancestors(self.end)
-        names = {self.skeleton.dof_names[k][0] for k in self.dof}
-        movable = [b for b in anc if b in names]
-        return movable[-1] if movable else self.end
+        cached = self.__dict__.get("_first_pivot")
+        if cached is None:
+            anc = self.skeleton.ancestors(self.end)
+            names = {self.skeleton.dof_names[k][0] for k in self.dof}
+            movable = [b for b in anc if b in names]
+            cached = self.__dict__["_first_pivot"] = movable[-1] if movable else self.end
+        return cached
 
     def __repr__(self) -> str:
         return (f"Chain({self.start} → {', '.join(self.ends)}: {len(self.bones)} bones, {self.n_dof} DOF"

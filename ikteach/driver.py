@@ -91,8 +91,8 @@ def check_target(target: ArrayLike, n_eff: int) -> Array:
         t = t[None, :]
     if t.shape != (n_eff, 3):
         raise ValueError(f"target must have shape ({n_eff}, 3) for {n_eff} effector(s), got {t.shape}")
-    if not np.all(np.isfinite(t)):
-        raise ValueError(f"target must be finite, got {target!r}")
+    if not np.isfinite(t).all():
+        raise ValueError(f"target must be finite (no NaN or inf), got {target!r}")
     return t
 
 
@@ -102,7 +102,7 @@ def _as_pose(sk: Skeleton, pose: Pose | ArrayLike | None) -> Array:
     th = pose.theta if isinstance(pose, Pose) else np.asarray(pose, dtype=float)
     if th.shape != (sk.n_dof,):
         raise ValueError(f"pose has shape {th.shape}; this skeleton has {sk.n_dof} DOF")
-    if not np.all(np.isfinite(th)):
+    if not np.isfinite(th).all():
         raise ValueError("the start pose contains NaN or inf")
     return np.array(th, dtype=float)
 
@@ -126,7 +126,7 @@ def _ccd_sweep(kin: ChainKinematics, q: Array, target: Array, lo: Array, hi: Arr
     (``⊥``: the part perpendicular to ``a``); a translation DOF moves by the mean error along its
     axis."""
     q = q.copy()
-    drives = kin._prog.drives_py
+    drives = kin._prog.drives_of
     for c in reversed(range(kin.n_dof)):
         xs, axes, taxes, P = kin.frames(q)
         hit = [(s, a) for cc, s, a in axes if cc == c]
@@ -136,7 +136,7 @@ def _ccd_sweep(kin: ChainKinematics, q: Array, target: Array, lo: Array, hi: Arr
             p = np.array(P[s])
             num = den = 0.0
             for l, (xl, tl) in enumerate(zip(xs, target, strict=True)):
-                if not drives[s][l]:
+                if l not in drives[s]:
                     continue
                 re = np.array(xl) - p
                 rt = tl - p
@@ -148,7 +148,7 @@ def _ccd_sweep(kin: ChainKinematics, q: Array, target: Array, lo: Array, hi: Arr
         else:
             s, a_t = next((s, a) for cc, s, a in taxes if cc == c)
             a = np.array(a_t)
-            ls = [l for l in range(len(xs)) if drives[s][l]]
+            ls = [l for l in range(len(xs)) if l in drives[s]]
             delta = float(np.mean([(target[l] - np.array(xs[l])) @ a for l in ls])) if ls else 0.0
         q[c] += delta
         if limits:
@@ -157,7 +157,8 @@ def _ccd_sweep(kin: ChainKinematics, q: Array, target: Array, lo: Array, hi: Arr
 
 
 def _norm(v: Array) -> float:
-    return math.sqrt(float(v.ravel() @ v.ravel()))
+    """``|v|`` of a 1-D array (``math.sqrt(v·v)``: cheaper than ``numpy.linalg.norm`` for small ``v``)."""
+    return math.sqrt(float(v @ v))
 
 
 def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain: Chain | None = None, *,
@@ -250,7 +251,8 @@ def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain:
         gap = _norm(t[0] - kin.pivot(ch.first_pivot)) - ch.reach
     beyond = gap > ch.reach * 1e-9
 
-    err = _norm(t - x)
+    e = (t - x).reshape(-1)
+    err = _norm(e)
     errs = [err]
     dnorms: list[float] = []
     poses = [kin.full_theta(q)] if record_poses else None
@@ -272,7 +274,6 @@ def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain:
         else:
             if own_jac:
                 J = np.asarray(jacobian(sk, kin.full_theta(q), ch), dtype=float)  # type: ignore[misc]
-            e = (t - x).reshape(-1)
             if clamp_error is not None and err > clamp_error:
                 e = e * (clamp_error / err)
             kw = dict(params)
@@ -285,24 +286,29 @@ def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain:
                 break
             if dq.shape != q.shape:
                 raise ValueError(f"the solver returned Δθ of shape {dq.shape}; expected {q.shape}")
-            if not np.all(np.isfinite(dq)):
+            dd = float(dq @ dq)
+            if not math.isfinite(dd):
                 reason, message = "numerical", "the solver returned NaN or inf"
                 break
             if step != 1.0:
                 dq = step * dq
+                dd *= step * step
             if clamp_angle is not None:
                 mx = float(np.max(np.abs(dq)))
                 if mx > clamp_angle:
                     dq = dq * (clamp_angle / mx)
+                    dd = float(dq @ dq)
             q_new = q + dq
             if limits:
                 q_new = np.clip(q_new, lo, hi)
-        moved = _norm(q_new - q)
+                dd = -1.0
+        moved = math.sqrt(dd) if use_rule and dd >= 0 else _norm(q_new - q)
         dnorms.append(moved)
         q = q_new
         it += 1
         x, J = kin.point_jacobian(q, jac=use_rule and not own_jac)
-        err = _norm(t - x)
+        e = (t - x).reshape(-1)
+        err = _norm(e)
         if not math.isfinite(err):
             reason, message = "numerical", "the pose became non-finite"
             break
@@ -320,7 +326,8 @@ def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain:
         if beyond and (err - gap < tol or (it >= window and errs[-1 - window] - err <= progress_tol * err)):
             reason = "unreachable"
             break
-        if moved <= stall_tol * (1 + _norm(q)) or (patience is not None and since_best >= patience):
+        still = moved <= stall_tol * 1e6 and moved <= stall_tol * (1 + _norm(q))
+        if still or (patience is not None and since_best >= patience):
             at_limit = limits and bool(np.any((q <= lo + 1e-12) | (q >= hi - 1e-12)))
             if beyond:
                 reason = "unreachable"

@@ -77,19 +77,23 @@ class ChainKinematics:
                 L0[s] = np.eye(3)
                 continue
             L0[s] = _local_rotation(sk, self.steps[s].bone, theta)
-            fixed[s] = _to_cols(L0[s])
+            fixed[s] = _to9(L0[s])
         self._L0 = L0
         self._fixed = fixed
-        Wc: dict[int, tuple] = {}
-        Pc: dict[int, tuple] = {}
-        for s in prog.constant:
-            _step_py(prog.py[s], self._fixed.get(s), Wc, Pc, None, self._th, None, None)
-        self._Wc, self._Pc = Wc, Pc
+        n = len(self.steps)
+        W: list = [None] * n + [_I9]   # index -1 (the root's parent): identity, origin
+        P: list = [None] * n + [_ZERO]
+        _run([prog.ops[s] for s in prog.constant], self._fixed, W, P, None, self._th, None, None)
+        self._W0, self._P0 = W, P
+        self._moving_ops = [prog.ops[s] for s in prog.moving]
 
     def full_theta(self, q: ArrayLike) -> NDArray[np.float64]:
         """``theta`` with the chain DOF replaced by ``q`` (``(…, sk.n_dof)``)."""
         q = np.asarray(q, dtype=float)
-        th = np.broadcast_to(self.theta, q.shape[:-1] + self.theta.shape).copy()
+        if q.ndim == 1:
+            th = self.theta.copy()
+        else:
+            th = np.broadcast_to(self.theta, q.shape[:-1] + self.theta.shape).copy()
         th[..., self.chain.dof] = q
         return th
 
@@ -103,20 +107,17 @@ class ChainKinematics:
         way (DESIGN.md §2).
         """
         qs = q.tolist() if isinstance(q, np.ndarray) else [float(v) for v in q]  # type: ignore[union-attr]
-        prog = self._prog
-        W = dict(self._Wc)
-        P = dict(self._Pc)
+        W = list(self._W0)
+        P = list(self._P0)
         axes: list | None = [] if jac else None
         taxes: list | None = [] if jac else None
-        for s in prog.moving:
-            _step_py(prog.py[s], self._fixed.get(s), W, P, qs, self._th, axes, taxes)
+        _run(self._moving_ops, self._fixed, W, P, qs, self._th, axes, taxes)
         xs = []
-        for s in prog.eff_steps:
-            Ws, Ps, v = W[s], P[s], prog.py[s][2]
-            c0, c1, c2 = Ws
-            xs.append((Ps[0] + c0[0] * v[0] + c1[0] * v[1] + c2[0] * v[2],
-                       Ps[1] + c0[1] * v[0] + c1[1] * v[1] + c2[1] * v[2],
-                       Ps[2] + c0[2] * v[0] + c1[2] * v[1] + c2[2] * v[2]))
+        for s, v0, v1, v2 in self._prog.eff_v:
+            a0, a1, a2, b0, b1, b2, c0, c1, c2 = W[s]
+            p0, p1, p2 = P[s]
+            xs.append((p0 + a0 * v0 + b0 * v1 + c0 * v2, p1 + a1 * v0 + b1 * v1 + c1 * v2,
+                       p2 + a2 * v0 + b2 * v1 + c2 * v2))
         return xs, axes or [], taxes or [], P
 
     def point_jacobian(self, q: ArrayLike, jac: bool = True
@@ -131,24 +132,35 @@ class ChainKinematics:
         if not jac:
             return x, None
         rows = [[0.0] * self.n_dof for _ in range(3 * self.n_eff)]
-        drives = self._prog.drives_py
-        for col, s, a in axes:
-            ps = P[s]
-            for l, xl in enumerate(xs):
-                if drives[s][l]:
-                    r0, r1, r2 = xl[0] - ps[0], xl[1] - ps[1], xl[2] - ps[2]
-                    rows[3 * l][col] = a[1] * r2 - a[2] * r1
-                    rows[3 * l + 1][col] = a[2] * r0 - a[0] * r2
-                    rows[3 * l + 2][col] = a[0] * r1 - a[1] * r0
-        for col, s, a in taxes:
-            for l in range(self.n_eff):
-                if drives[s][l]:
-                    rows[3 * l][col], rows[3 * l + 1][col], rows[3 * l + 2][col] = a
+        drives = self._prog.drives_of
+        one = self.n_eff == 1  # then every visited bone is an ancestor of the effector
+        for l, (x0, x1, x2) in enumerate(xs):
+            J0, J1, J2 = rows[3 * l], rows[3 * l + 1], rows[3 * l + 2]
+            for col, s, (u0, u1, u2) in axes:
+                if one or l in drives[s]:
+                    p0, p1, p2 = P[s]
+                    r0, r1, r2 = x0 - p0, x1 - p1, x2 - p2
+                    J0[col] = u1 * r2 - u2 * r1
+                    J1[col] = u2 * r0 - u0 * r2
+                    J2[col] = u0 * r1 - u1 * r0
+            for col, s, (u0, u1, u2) in taxes:
+                if l in drives[s]:
+                    J0[col], J1[col], J2[col] = u0, u1, u2
         return x, np.array(rows)
 
     def pivot(self, bone: str) -> NDArray[np.float64]:
         """World position of ``bone``'s pivot (its start) at the base pose (chain DOF as in ``theta``)."""
         s = self.step_of[self.chain.skeleton.index(bone)]
+        if self._P0[s] is not None:
+            return np.array(self._P0[s])
+        _, parent, off, trans, *_ = self._prog.ops[s]
+        if self._P0[parent] is not None and not any(c >= 0 for _, c, _ in trans):
+            # start = start_p + W_p (t + τ), all constant: no need to run the chain
+            Wp = np.array(self._W0[parent]).reshape(3, 3).T
+            t = np.array(off)
+            for ax, _, k in trans:
+                t[ax] += self.theta[k]
+            return np.array(self._P0[parent]) + Wp @ t
         return np.array(self.frames(self.theta[self.chain.dof], jac=False)[3][s])
 
     # -- any batch of poses, array code ----------------------------------------------------------
@@ -214,64 +226,78 @@ def _local_rotation(sk: Skeleton, b: int, theta: NDArray[np.float64]) -> NDArray
     return sk.C[b] @ M @ sk.Cinv[b]
 
 
-def _to_cols(R: NDArray[np.float64]) -> tuple:
-    """A 3×3 matrix as a tuple of its three columns (tuples of floats)."""
-    return tuple(tuple(float(v) for v in R[:, j]) for j in range(3))
+def _to9(R: NDArray[np.float64]) -> tuple[float, ...]:
+    """A 3×3 matrix as 9 floats, column after column: ``(R00, R10, R20, R01, …)``."""
+    return tuple(float(v) for v in np.asarray(R).T.reshape(9))
 
 
-_IDENTITY_COLS = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))
+_I9 = (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)
 _ZERO = (0.0, 0.0, 0.0)
 
 
-def _mm(A: tuple, B: tuple) -> tuple:
-    """``A @ B`` for matrices stored as column tuples."""
-    a0, a1, a2 = A
-    return tuple((a0[0] * b[0] + a1[0] * b[1] + a2[0] * b[2],
-                  a0[1] * b[0] + a1[1] * b[1] + a2[1] * b[2],
-                  a0[2] * b[0] + a1[2] * b[1] + a2[2] * b[2]) for b in B)
+def _mm9(A: tuple, B: tuple) -> tuple:
+    """``A @ B`` for matrices stored as 9 floats column after column."""
+    a0, a1, a2, b0, b1, b2, c0, c1, c2 = A
+    out: list[float] = []
+    for k in (0, 3, 6):
+        x, y, z = B[k], B[k + 1], B[k + 2]
+        out += (a0 * x + b0 * y + c0 * z, a1 * x + b1 * y + c1 * z, a2 * x + b2 * y + c2 * z)
+    return tuple(out)
 
 
-def _step_py(st: tuple, L_fixed: tuple | None, W: dict, P: dict, q: list | None, th: list,
-             axes: list | None, taxes: list | None) -> None:
-    """One bone of :meth:`ChainKinematics.point_jacobian`: fill ``W[s]``, ``P[s]``, collect axes.
+def _run(ops: list, fixed: dict, W: list, P: list, q: list | None, th: list,
+         axes: list | None, taxes: list | None) -> None:
+    """The bones of :meth:`ChainKinematics.frames`, on floats: fill ``W[s]``, ``P[s]``, collect axes.
 
-    ``start = start_p + W_p (t + τ)``; ``W = W_p C R(o_0) … C⁻¹`` (``G R_k`` changes only the
-    columns ``i = k+1``, ``j = k+2`` (mod 3): ``g_i ← c g_i + s g_j``, ``g_j ← c g_j − s g_i``).
+    ``start = start_p + W_p (t + τ)``; ``W = W_p C R(o_0) … C⁻¹``, where ``G R_x`` changes only
+    the columns ``g_y ← c g_y + s g_z``, ``g_z ← c g_z − s g_y`` (and cyclically for ``R_y``,
+    ``R_z``); the axis of a DOF is the column ``g_k`` just before its own rotation.
+    ``W`` is stored as 9 floats column after column: ``(a0, a1, a2)`` is column x, ``b`` y, ``c`` z;
+    index ``-1`` of ``W``/``P`` holds the identity and the origin (the root's parent).
     """
-    s, parent, _v, off, trans, C, Cinv, rot = st
-    Wp = W[parent] if parent >= 0 else _IDENTITY_COLS
-    Pp = P[parent] if parent >= 0 else _ZERO
-    t0, t1, t2 = off
-    if trans:
-        t = [t0, t1, t2]
-        for ax, c, k in trans:
+    cos, sin = math.cos, math.sin
+    for s, parent, off, trans, C, Cinv, rot in ops:
+        Wp = W[parent]
+        a0, a1, a2, b0, b1, b2, c0, c1, c2 = Wp
+        p0, p1, p2 = P[parent]
+        t0, t1, t2 = off
+        if trans:
+            t = [t0, t1, t2]
+            for ax, c, k in trans:
+                if c >= 0 and q is not None:
+                    t[ax] += q[c]
+                    if taxes is not None:
+                        taxes.append((c, s, Wp[3 * ax:3 * ax + 3]))
+                else:
+                    t[ax] += th[k]
+            t0, t1, t2 = t
+        P[s] = (p0 + a0 * t0 + b0 * t1 + c0 * t2, p1 + a1 * t0 + b1 * t1 + c1 * t2,
+                p2 + a2 * t0 + b2 * t1 + c2 * t2)
+        Lf = fixed.get(s)
+        if Lf is not None:
+            W[s] = _mm9(Wp, Lf)
+            continue
+        if C is not None:
+            a0, a1, a2, b0, b1, b2, c0, c1, c2 = _mm9(Wp, C)
+        for ax, c, k in rot:
             if c >= 0 and q is not None:
-                t[ax] += q[c]
-                if taxes is not None:
-                    taxes.append((c, s, Wp[ax]))
+                ang = q[c]
+                if axes is not None:
+                    axes.append((c, s, (a0, a1, a2) if ax == 0 else (b0, b1, b2) if ax == 1 else (c0, c1, c2)))
             else:
-                t[ax] += th[k]
-        t0, t1, t2 = t
-    w0, w1, w2 = Wp
-    P[s] = (Pp[0] + w0[0] * t0 + w1[0] * t1 + w2[0] * t2,
-            Pp[1] + w0[1] * t0 + w1[1] * t1 + w2[1] * t2,
-            Pp[2] + w0[2] * t0 + w1[2] * t1 + w2[2] * t2)
-    if L_fixed is not None:
-        W[s] = _mm(Wp, L_fixed)
-        return
-    g = list(_mm(Wp, C) if C is not None else Wp)
-    for ax, i, j, c, k in rot:
-        if c >= 0 and q is not None:
-            ang = q[c]
-            if axes is not None:
-                axes.append((c, s, g[ax]))
-        else:
-            ang = th[k]
-        cs, sn = math.cos(ang), math.sin(ang)
-        gi, gj = g[i], g[j]
-        g[i] = (gi[0] * cs + gj[0] * sn, gi[1] * cs + gj[1] * sn, gi[2] * cs + gj[2] * sn)
-        g[j] = (gj[0] * cs - gi[0] * sn, gj[1] * cs - gi[1] * sn, gj[2] * cs - gi[2] * sn)
-    W[s] = tuple(g) if Cinv is None else _mm(tuple(g), Cinv)
+                ang = th[k]
+            cs, sn = cos(ang), sin(ang)
+            if ax == 0:
+                b0, b1, b2, c0, c1, c2 = (b0 * cs + c0 * sn, b1 * cs + c1 * sn, b2 * cs + c2 * sn,
+                                          c0 * cs - b0 * sn, c1 * cs - b1 * sn, c2 * cs - b2 * sn)
+            elif ax == 1:
+                c0, c1, c2, a0, a1, a2 = (c0 * cs + a0 * sn, c1 * cs + a1 * sn, c2 * cs + a2 * sn,
+                                          a0 * cs - c0 * sn, a1 * cs - c1 * sn, a2 * cs - c2 * sn)
+            else:
+                a0, a1, a2, b0, b1, b2 = (a0 * cs + b0 * sn, a1 * cs + b1 * sn, a2 * cs + b2 * sn,
+                                          b0 * cs - a0 * sn, b1 * cs - a1 * sn, b2 * cs - a2 * sn)
+        G = (a0, a1, a2, b0, b1, b2, c0, c1, c2)
+        W[s] = G if Cinv is None else _mm9(G, Cinv)
 
 
 @dataclass(frozen=True)
@@ -282,8 +308,9 @@ class _Program:
     static_rot: dict[int, tuple]  # steps without any rotational DOF (L = I)
     constant: list[int]       # steps whose W and P no chain DOF moves (above the chain)
     moving: list[int]         # the others, in order
-    py: list[tuple]           # per step, the float form used by _step_py
-    drives_py: list[list[bool]]
+    ops: list[tuple]          # per step, the float form used by _run
+    drives_of: list[set[int]]  # per step, the effectors it moves
+    eff_v: list[tuple]        # per effector (step, v0, v1, v2)
     step_of: dict[int, int]   # bone index -> step
 
 
@@ -307,7 +334,7 @@ def _program(chain: Chain) -> _Program:
     fixed_rot: list[int] = []
     constant: list[int] = []
     moving: list[int] = []
-    py: list[tuple] = []
+    ops: list[tuple] = []
     for s, b in enumerate(order):
         rot = tuple((int(ax), col.get(int(k), -1), int(k)) for ax, k in zip(sk.rot_axes[b], sk.rot_idx[b], strict=True))
         trans = tuple((int(ax), col.get(int(k), -1), int(k))
@@ -324,13 +351,14 @@ def _program(chain: Chain) -> _Program:
             moving.append(s)
         else:
             constant.append(s)
-        C = None if np.allclose(sk.C[b], np.eye(3), rtol=0, atol=0) else _to_cols(sk.C[b])
-        Cinv = None if C is None else _to_cols(sk.Cinv[b])
-        py.append((s, parent, tuple(float(v) for v in sk.vector[b]), tuple(float(v) for v in sk.offset[b]),
-                   trans, C, Cinv, tuple((ax, (ax + 1) % 3, (ax + 2) % 3, c, k) for ax, c, k in rot)))
-    static = {s: _IDENTITY_COLS for s in fixed_rot if not steps[s].rot}
-    prog = _Program(steps, [pos[i] for i in eff], fixed_rot, static, constant, moving, py,
-                    [[bool(v) for v in st.drives] for st in steps], pos)
+        C = None if np.array_equal(sk.C[b], np.eye(3)) else _to9(sk.C[b])
+        Cinv = None if C is None else _to9(sk.Cinv[b])
+        ops.append((s, parent, tuple(float(v) for v in sk.offset[b]), trans, C, Cinv, rot))
+    static = {s: _I9 for s in fixed_rot if not steps[s].rot}
+    eff_steps = [pos[i] for i in eff]
+    eff_v = [(s, *(float(v) for v in sk.vector[steps[s].bone])) for s in eff_steps]
+    prog = _Program(steps, eff_steps, fixed_rot, static, constant, moving, ops,
+                    [{l for l, v in enumerate(st.drives) if v} for st in steps], eff_v, pos)
     chain._kin_program = prog  # type: ignore[attr-defined]
     return prog
 
