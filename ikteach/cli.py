@@ -232,6 +232,19 @@ def _cmd_fk(args: argparse.Namespace) -> int:
     return 0
 
 
+def _args_app(p: argparse.ArgumentParser) -> None:
+    p.add_argument("notebook", nargs="?", help="notebook to serve (default: notebooks/07_interactive_reaching.ipynb)")
+    p.add_argument("--port", type=int, default=8866, help="TCP port (default 8866; 0 picks a free one)")
+    p.add_argument("--ip", default="127.0.0.1", help="address to listen on (default 127.0.0.1; 0.0.0.0: a classroom)")
+    p.add_argument("--open", action="store_true", help="open the page in the default browser")
+
+
+def _cmd_app(args: argparse.Namespace) -> int:
+    from .app import serve  # Voila is an extra: imported only here
+
+    return serve(args.notebook, port=args.port, ip=args.ip, open_browser=args.open)
+
+
 # -- the table of subcommands ---------------------------------------------------------------------
 
 
@@ -247,6 +260,8 @@ class Command:
 COMMANDS: dict[str, Command] = {
     "info": Command("bones, DOF, frames, units, bounding box and hierarchy", _args_info, _cmd_info),
     "fk": Command("forward kinematics: every bone's end point for one frame", _args_fk, _cmd_fk),
+    "app": Command("the classroom app: the interactive reaching notebook served by Voila (Ctrl-C stops it)",
+                   _args_app, _cmd_app),
 }
 
 
