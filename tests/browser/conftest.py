@@ -236,13 +236,42 @@ def start_server(cmd: list[str], ready_url: str, log_path: Path, *, cwd: Path, e
         time.sleep(0.25)
 
 
+DOCS_BUILD_CMD = ["-m", "sphinx", "-W", "--keep-going", "-q", "-b", "html", "docs", "docs/_build/html"]
+
+
+def docs_out_of_date() -> str | None:
+    """Why ``docs/_build/html`` must be (re)built, or ``None`` when it is newer than its sources."""
+    index = DOCS_HTML / "index.html"
+    if not index.is_file():
+        return f"{index.relative_to(REPO)} is missing"
+    missing = [nb.name for nb in notebooks() if not (DOCS_HTML / "notebooks" / f"{nb.stem}.html").is_file()]
+    if missing:
+        return f"the site has no page for {missing}"
+    built = index.stat().st_mtime
+    sources = [*notebooks(), *(REPO / "docs").glob("*.md"), REPO / "docs" / "conf.py", *(REPO / "ikteach").glob("*.py")]
+    newer = [p.relative_to(REPO).as_posix() for p in sources if p.stat().st_mtime > built]
+    return f"{newer[:3]} changed since the site was built" if newer else None
+
+
 @pytest.fixture(scope="session")
 def docs_site(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
-    """Base URL (ending in ``/``) of the built site; build it with
-    ``python -m sphinx -W -b html docs docs/_build/html``."""
-    if not (DOCS_HTML / "index.html").is_file():
-        unavailable(f"the docs are not built ({DOCS_HTML}/index.html is missing; "
-                    "run python -m sphinx -W -b html docs docs/_build/html)")
+    """Base URL (ending in ``/``) of the built site, served locally. The site is built first
+    (``python -m sphinx -W -b html docs docs/_build/html``) when it is missing or out of date."""
+    why = docs_out_of_date()
+    if why is not None:
+        try:
+            import myst_nb  # noqa: F401
+            import sphinx  # noqa: F401
+        except ImportError:
+            unavailable(f"the docs need building ({why}) but Sphinx/myst-nb are not installed "
+                        '(pip install -e ".[docs]")')
+        log = tmp_path_factory.mktemp("docs-build") / "sphinx.log"
+        with log.open("wb") as out:
+            proc = subprocess.run([sys.executable, *DOCS_BUILD_CMD], cwd=REPO, stdout=out, stderr=subprocess.STDOUT,
+                                  stdin=subprocess.DEVNULL, timeout=1500, check=False)
+        if proc.returncode != 0:
+            tail = "\n".join(log.read_text(errors="replace").splitlines()[-40:])
+            pytest.fail(f"building the docs ({why}) failed with exit {proc.returncode}:\n{tail}", pytrace=False)
     port = free_port()
     url = f"http://127.0.0.1:{port}/"
     server = start_server([sys.executable, "-m", "http.server", str(port), "--bind", "127.0.0.1"], url,
