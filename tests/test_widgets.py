@@ -1,0 +1,251 @@
+"""ReachPanel in plain Python: every control re-solves from the current pose and redraws.
+
+Setting a widget's ``value`` fires its observers synchronously (TOOLCHAIN.md), so these tests run
+the same callbacks the browser would. Pixels come from the Agg canvas of the skeleton view.
+"""
+
+from __future__ import annotations
+
+import os
+
+os.environ["MPLBACKEND"] = "Agg"
+
+import matplotlib  # noqa: E402
+
+matplotlib.use("Agg")
+
+import re  # noqa: E402
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+
+import ipywidgets as W  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+import ikteach  # noqa: E402
+from ikteach.widgets import READOUT_CLASS, ReachPanel, default_chain_bones, fmt_number  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def humanoid():
+    return ikteach.load_default()
+
+
+def make_panel(sk, pose, **kw):
+    """A panel that moves visibly on every change: far target, one small iteration per change."""
+    e = ikteach.forward_kinematics(sk, pose).end_of("rfingers")
+    kw.setdefault("target", e + [0.25, 0.35, 0.2])
+    kw.setdefault("step", 0.3)
+    kw.setdefault("max_iter", 1)
+    return ReachPanel(sk, pose, live=False, **kw)
+
+
+@pytest.fixture()
+def panel(humanoid):
+    sk, motion = humanoid
+    p = make_panel(sk, motion.pose(0))
+    p.solve()
+    return p
+
+
+def snapshot(p):
+    return (np.array(p.pose.theta), np.nan_to_num(p.artist.data("chain")).copy(),
+            np.nan_to_num(p.artist.data("bones")).copy(), p.render(), p.n_solves)
+
+
+CHANGES = [
+    ("x", lambda p: p.x.value + 0.05),
+    ("y", lambda p: p.y.value - 0.05),
+    ("z", lambda p: p.z.value + 0.05),
+    ("start", lambda p: "upperback"),
+    ("end", lambda p: "rhand"),
+    ("method", lambda p: "pinv"),
+    ("step", lambda p: 0.5),
+    ("lam", lambda p: 0.2),
+    ("tol", lambda p: 2e-4),
+    ("max_iter", lambda p: 2),
+]
+
+
+@pytest.mark.parametrize("key,value", CHANGES, ids=[c[0] for c in CHANGES])
+def test_each_control_resolves_and_redraws(panel, key, value):
+    before = snapshot(panel)
+    prev_pose = panel.pose
+    w = panel.controls[key]
+    w.value = value(panel)
+    theta, chain_pts, bone_pts, px, n = snapshot(panel)
+    assert n == before[4] + 1, "the change did not solve"
+    assert not np.allclose(theta, before[0]), "the solved pose did not change"
+    assert not (np.array_equal(chain_pts, before[1]) and np.array_equal(bone_pts, before[2])), \
+        "the drawn lines did not move"
+    assert (px != before[3]).any(), "the canvas pixels did not change"
+    # warm start: the solve began at the pose shown before the change
+    np.testing.assert_allclose(panel.result.history.poses[0], prev_pose.theta)
+    assert panel.message_text == ""
+    assert panel.view.value[:8] == b"\x89PNG\r\n\x1a\n"  # the image the inline path shows
+
+
+def test_switching_method_or_bones_resolves(panel):
+    panel.method_w.value = "transpose"
+    assert panel.result.method == "transpose"
+    panel.method_w.value = "ccd"
+    assert panel.result.method == "ccd"
+    panel.end_w.value = "lhand"
+    assert panel.result.chain.end == "lhand" and panel.chain.end == "lhand"
+    assert panel.artist.end_bone == "lhand"
+    np.testing.assert_allclose(panel.artist.data("end")[0],
+                               ikteach.forward_kinematics(panel.sk, panel.pose).end_of("lhand"))
+    panel.start_w.value = "thorax"
+    assert panel.result.chain.start == "thorax"
+
+
+def test_every_method_is_offered(panel):
+    assert set(ikteach.SOLVERS) <= set(panel.method_w.options)
+
+
+@pytest.mark.parametrize("key,bad", [("step", float("nan")), ("step", 50.0), ("step", -1.0),
+                                     ("lam", float("nan")), ("lam", -0.5), ("tol", float("inf")), ("tol", 0.0),
+                                     ("max_iter", 0), ("x", float("nan"))])
+def test_bad_values_show_a_message_and_keep_the_pose(panel, key, bad):
+    theta, chain_pts, _, px, n = snapshot(panel)
+    panel.controls[key].value = bad
+    assert panel.message_text, "no message for a bad value"
+    assert panel.message.value and "keeping" in panel.message_text
+    assert panel.n_solves == n
+    np.testing.assert_array_equal(panel.pose.theta, theta)
+    np.testing.assert_array_equal(np.nan_to_num(panel.artist.data("chain")), chain_pts)
+    # other changes keep working with the last good value; a good value clears the message
+    good = {"step": 0.4, "lam": 0.15, "tol": 5e-4, "max_iter": 3, "x": panel.x.min + 0.6 * (panel.x.max - panel.x.min)}
+    panel.controls[key].value = good[key]
+    assert panel.message_text == ""
+    assert panel.n_solves == n + 1
+
+
+def test_set_target_and_out_of_range(panel):
+    t = panel.target + [0.02, -0.03, 0.01]
+    res = panel.set_target(*t)
+    assert res is panel.result and res is not None
+    np.testing.assert_allclose(res.target[0], t)
+    np.testing.assert_allclose([panel.x.value, panel.y.value, panel.z.value], t)
+    theta = np.array(panel.pose.theta)
+    n = panel.n_solves
+    assert panel.set_target(1e6, 0.0, 0.0) is None
+    assert "outside the slider range" in panel.message_text
+    assert panel.set_target(float("nan"), 1.0, 0.0) is None
+    assert "finite" in panel.message_text
+    assert panel.n_solves == n
+    np.testing.assert_array_equal(panel.pose.theta, theta)
+
+
+def test_solve_converges_and_readout(humanoid):
+    sk, motion = humanoid
+    p = ReachPanel(sk, motion.pose(0), live=False)  # defaults: dls, step 1, 100 iterations
+    assert p.chain.start == "lowerback" and p.chain.end == "rfingers"
+    res = p.solve_button.click() or p.result
+    assert res.success and res.reason == "converged"
+    e = ikteach.forward_kinematics(sk, p.pose).end_of("rfingers")
+    assert np.linalg.norm(e - p.target) < 1e-3
+    assert READOUT_CLASS in p.readout._dom_classes
+    text = p.readout_text
+    assert f"iterations: {res.iterations}" in text and "reason: converged" in text
+    assert f"error: {fmt_number(res.error)}" in text
+    assert text.isascii()
+    m = re.search(r'class="ikteach-error">([^<]*)<', p.readout.value)
+    assert m and float(m.group(1)) == pytest.approx(res.error, rel=1e-3)
+    # the error curve has one point per recorded error
+    pts = re.search(r'<polyline points="([^"]*)"', p.error_curve.value).group(1).split()
+    assert len(pts) == max(len(res.history.error), 2)
+
+
+def test_buttons_iterate_reset_play(panel):
+    panel.iterate_button.click()
+    assert panel.result.iterations == 1
+    panel.max_iter_w.value = 30
+    res = panel.result
+    assert res.iterations > 1 and res.history.poses is not None
+    assert panel.play() is True
+    assert panel.player.playing and panel.frame_w.max == res.iterations
+    np.testing.assert_allclose(panel.artist.theta, res.history.poses[0])
+    panel.frame_w.value = 3
+    np.testing.assert_allclose(panel.artist.theta, res.history.poses[3])
+    panel.player.value = 5  # the Play widget drives the scrubber
+    assert panel.frame_w.value == 5
+    np.testing.assert_allclose(panel.artist.theta, res.history.poses[5])
+    assert panel.pose is res.pose  # playback does not change the pose the next solve starts from
+    panel.reset_button.click()
+    np.testing.assert_array_equal(panel.pose.theta, panel.pose0.theta)
+    np.testing.assert_allclose(panel.artist.theta, panel.pose0.theta)
+    assert panel.result is None
+    assert panel.play() is False and "solve first" in panel.readout_text
+
+
+def test_widget_tree_and_display(panel):
+    assert isinstance(panel.widget, W.VBox)
+    assert hasattr(panel, "_ipython_display_")
+
+    def walk(w):
+        yield w
+        for c in getattr(w, "children", ()):
+            yield from walk(c)
+
+    inside = list(walk(panel.widget))
+    for w in (panel.x, panel.y, panel.z, panel.start_w, panel.end_w, panel.method_w, panel.step_w, panel.lam_w,
+              panel.tol_w, panel.max_iter_w, panel.solve_button, panel.iterate_button, panel.reset_button,
+              panel.play_button, panel.readout, panel.view, panel.error_curve):
+        assert any(w is v for v in inside)
+    assert not panel.x.continuous_update  # inline fallback: update on release
+
+
+def test_slider_ranges_hold_the_skeleton_and_the_reach(humanoid):
+    sk, motion = humanoid
+    p = ReachPanel(sk, motion.pose(0), live=False)
+    lo, hi = ikteach.forward_kinematics(sk, motion.pose(0)).bounding_box()
+    for k, s in enumerate((p.x, p.y, p.z)):
+        assert s.min <= lo[k] and hi[k] <= s.max
+        assert s.min <= p.target[k] <= s.max
+
+
+def test_default_bones_when_missing(data):
+    sk, motion = ikteach.load_bvh(data / "bvh" / "02_01.bvh")
+    s, e = default_chain_bones(sk)
+    assert sk.parent[sk.index(s)] == 0  # the root's child ...
+    assert not sk.children(e) and sk.depth(e) == max(sk.depth(n) for n in sk.names)  # ... to the deepest leaf
+    assert s in sk.ancestors(e)
+    p = ReachPanel(sk, motion.pose(0), live=False)
+    assert (p.chain.start, p.chain.end) == (s, e)
+    res = p.solve()
+    assert res.success
+
+
+def test_course_files(data):
+    sk = ikteach.load_asf(data / "asf" / "nycu_skeleton.asf", scale=0.4)
+    motion = ikteach.load_amc(data / "amc" / "nycu_IK.amc", sk)
+    p = ReachPanel(sk, motion.pose(0), target=[-0.0692501, 3.85358, -1.63441], method="pinv", step=0.1,
+                   max_iter=10000, live=False)
+    res = p.solve()
+    assert res.success and res.error < 1e-3
+    assert p.chain.n_dof == 19
+
+
+def test_live_path_uses_ipympl_canvases():
+    code = (
+        "import matplotlib; matplotlib.use('module://ipympl.backend_nbagg')\n"
+        "import ikteach, numpy as np\n"
+        "from ipympl.backend_nbagg import Canvas\n"
+        "sk, m = ikteach.load_default()\n"
+        "p = ikteach.ReachPanel(sk, m.pose(0))\n"
+        "assert p.live and isinstance(p.view, Canvas), type(p.view)\n"
+        "assert p.x.continuous_update\n"
+        "r = p.set_target(*(p.target + [0.03, 0.0, 0.0]))\n"
+        "assert r is not None and r.success, r\n"
+        "print('ok')\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120,
+                         env={**os.environ, "MPLBACKEND": "module://ipympl.backend_nbagg"})
+    assert out.returncode == 0 and "ok" in out.stdout, out.stderr
+
+
+def test_fmt_number_is_plain():
+    assert fmt_number(12) == "12"
+    assert fmt_number(0.00081234) == "0.0008123"
+    assert fmt_number(-1.5e-7) == "-1.5e-07"
