@@ -6,8 +6,8 @@ humanoid), compute forward kinematics, build chains and Jacobians, and solve IK.
 
 from .amc import load_amc, save_amc
 from .analysis import (
-    BenchmarkRow, DampingSweep, TrackResult, benchmark, condition_number, damping_sweep, manipulability,
-    random_reachable_targets, singular_values, track,
+    BenchmarkRow, DampingSweep, TrackResult, benchmark, condition_number, damping_sweep, dof_axes, manipulability,
+    random_reachable_targets, singular_values, track, with_all_rotations,
 )
 from .animate import animate_motion, animate_solve, save_animation, to_html
 from .asf import load_asf, save_asf
@@ -31,7 +31,7 @@ __version__ = "0.1.0"
 
 __all__ = [
     "BenchmarkRow", "DampingSweep", "TrackResult", "benchmark", "condition_number", "damping_sweep", "manipulability",
-    "random_reachable_targets", "singular_values", "track",
+    "random_reachable_targets", "singular_values", "track", "dof_axes", "with_all_rotations",
     "METHODS", "SOLVERS", "Chain", "CourseSetup", "course_setup", "ChainKinematics", "IKHistory", "IKResult", "SingularJacobianError",
     "effector_points", "jacobian", "numerical_jacobian", "solve", "tree_path",
     "Bone", "BoneNameError", "FKResult", "FrameIndexError", "IKFileError", "IKTeachError", "Motion", "Pose",

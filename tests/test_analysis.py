@@ -84,3 +84,35 @@ def test_benchmark_rows(arm):
         assert 0 <= r.success_pct <= 100 and r.seconds_per_solve > 0 and r.mean_iterations >= 1
     assert rows[0].success_pct >= 90
     assert rows[0].as_tuple()[0] == "lm"
+
+
+def test_dof_axes_rebuild_the_analytic_jacobian():
+    cs = ikteach.course_setup()
+    ch = cs.chain
+    a, p = A.dof_axes(cs.sk, cs.pose, ch)
+    e = ikteach.forward_kinematics(cs.sk, cs.pose).end_of(ch.end)
+    assert np.allclose(np.linalg.norm(a, axis=1), 1.0)
+    assert np.allclose(np.cross(a, e - p).T, ikteach.jacobian(cs.sk, cs.pose, ch), atol=1e-12)
+
+
+def test_dof_axes_translation_columns():
+    cs = ikteach.course_setup()
+    ch = ikteach.Chain(cs.sk, start=cs.start, end=cs.end, root_translation=True)
+    a, p = A.dof_axes(cs.sk, cs.pose, ch)
+    J = ikteach.jacobian(cs.sk, cs.pose, ch)
+    tr = [j for j, (_, d) in enumerate(ch.dof_names) if d.startswith("t")]
+    assert len(tr) == 3 and np.all(np.isnan(p[tr]))
+    assert np.allclose(a[tr].T, J[:, tr])
+
+
+def test_with_all_rotations_keeps_fk_and_widens_the_chain():
+    cs = ikteach.course_setup()
+    ch = cs.chain
+    sk3 = A.with_all_rotations(cs.sk, ch.bones)
+    ch3 = ikteach.Chain(sk3, start=ch.start, end=ch.end)
+    assert ch3.n_dof == 3 * len([b for b in ch.bones if any(d.startswith("r") for d in cs.sk.bone(b).dof)])
+    p3 = ikteach.Pose.from_dict(sk3, cs.pose.as_dict())
+    assert np.allclose(ikteach.forward_kinematics(sk3, p3).end, ikteach.forward_kinematics(cs.sk, cs.pose).end)
+    J3 = ikteach.jacobian(sk3, p3, ch3)
+    real = [ch3.dof_names.index(n) for n in ch.dof_names]
+    assert np.allclose(J3[:, real], ikteach.jacobian(cs.sk, cs.pose, ch), atol=1e-12)

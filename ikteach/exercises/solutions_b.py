@@ -20,3 +20,20 @@ def dls(J: Array, e: Array, lam: float) -> Array:
 def manipulability(J: Array) -> float:
     """``w = sqrt(det(J Jᵀ))``."""
     return float(np.sqrt(max(np.linalg.det(J @ J.T), 0.0)))
+
+
+# notebook 10 --------------------------------------------------------------------------------------
+def central_difference(f, q: Array, h: float) -> Array:  # type: ignore[no-untyped-def]
+    """``J[:, k] = (f(q + h u_k) − f(q − h u_k)) / 2h``."""
+    q = np.asarray(q, dtype=float)
+    cols = []
+    for k in range(len(q)):
+        u = np.zeros_like(q)
+        u[k] = h
+        cols.append((np.asarray(f(q + u)) - np.asarray(f(q - u))) / (2 * h))
+    return np.array(cols).T
+
+
+def update_degrees(theta_deg: Array, dtheta_rad: Array) -> Array:
+    """``theta_deg + degrees(dtheta_rad)``."""
+    return np.asarray(theta_deg, dtype=float) + np.degrees(dtheta_rad)
