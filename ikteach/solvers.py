@@ -40,9 +40,10 @@ class SingularJacobianError(IKTeachError, np.linalg.LinAlgError):
 def solve_damped(J: Array, e: Array, d: float) -> Array:
     """``y = (J Jᵀ + d I)⁻¹ e``, the ``m × m`` solve shared by DLS and LM (``d ≥ 0``, length²).
 
-    For one effector (``m = 3``) it is Cramer's rule on floats — the same numbers as
-    ``numpy.linalg.solve`` without its per-call overhead; otherwise ``numpy.linalg.solve``.
-    Raises :class:`numpy.linalg.LinAlgError` when the matrix is singular.
+    For one effector (``m = 3``) it is a Cholesky factorisation ``L Lᵀ`` written out on floats
+    (backward stable, like LAPACK's, without ``numpy.linalg.solve``'s per-call overhead); a matrix
+    that is not positive definite (``d = 0`` and ``J`` rank-deficient) goes to ``numpy.linalg.solve``,
+    which raises :class:`numpy.linalg.LinAlgError` when it is exactly singular.
     """
     A = J @ J.T
     if A.shape == (3, 3):
@@ -50,21 +51,25 @@ def solve_damped(J: Array, e: Array, d: float) -> Array:
         a00 += d
         a11 += d
         a22 += d
-        e0, e1, e2 = e.tolist()
-        # cofactors of the symmetric matrix
-        c00 = a11 * a22 - a12 * a12
-        c01 = a02 * a12 - a01 * a22
-        c02 = a01 * a12 - a02 * a11
-        det = a00 * c00 + a01 * c01 + a02 * c02
-        if det == 0.0 or not math.isfinite(det):
-            raise np.linalg.LinAlgError("singular matrix")
-        c11 = a00 * a22 - a02 * a02
-        c12 = a01 * a02 - a00 * a12
-        c22 = a00 * a11 - a01 * a01
-        inv = 1.0 / det
-        return np.array([(c00 * e0 + c01 * e1 + c02 * e2) * inv,
-                         (c01 * e0 + c11 * e1 + c12 * e2) * inv,
-                         (c02 * e0 + c12 * e1 + c22 * e2) * inv])
+        if a00 > 0.0:
+            l00 = math.sqrt(a00)
+            l10, l20 = a01 / l00, a02 / l00
+            s11 = a11 - l10 * l10
+            if s11 > 1e-14 * a11:
+                l11 = math.sqrt(s11)
+                l21 = (a12 - l20 * l10) / l11
+                s22 = a22 - l20 * l20 - l21 * l21
+                if s22 > 1e-14 * a22:
+                    l22 = math.sqrt(s22)
+                    e0, e1, e2 = e.tolist()
+                    y0 = e0 / l00                       # L y = e
+                    y1 = (e1 - l10 * y0) / l11
+                    y2 = (e2 - l20 * y0 - l21 * y1) / l22
+                    z2 = y2 / l22                       # Lᵀ z = y
+                    z1 = (y1 - l21 * z2) / l11
+                    return np.array([(y0 - l10 * z1 - l20 * z2) / l00, z1, z2])
+        A[0, 0], A[1, 1], A[2, 2] = a00, a11, a22
+        return np.linalg.solve(A, e)
     if d:
         A.flat[:: A.shape[0] + 1] += d
     return np.linalg.solve(A, e)

@@ -60,8 +60,11 @@ def test_dls_normal_equation_and_svd_forms(name, J, e, lam) -> None:
     tall_form = np.linalg.inv(J.T @ J + lam ** 2 * np.eye(n)) @ J.T @ e  # the same vector
     U, s, Vt = np.linalg.svd(J, full_matrices=False)
     svd_form = sum(s[i] / (s[i] ** 2 + lam ** 2) * Vt[i] * (U[:, i] @ e) for i in range(len(s)))
-    tol = 1e-12 * np.linalg.cond(J @ J.T + lam ** 2 * np.eye(m)) * max(1.0, np.abs(svd_form).max())
-    np.testing.assert_allclose(normal_form, tall_form, atol=tol)
+    scale = max(1.0, np.abs(svd_form).max())
+    tol = 1e-13 * np.linalg.cond(J @ J.T + lam ** 2 * np.eye(m)) * scale  # rounding ~ cond · ε
+    tall_tol = 1e-13 * np.linalg.cond(J.T @ J + lam ** 2 * np.eye(n)) * scale
+    np.testing.assert_allclose(normal_form, svd_form, atol=tol)
+    np.testing.assert_allclose(tall_form, svd_form, atol=tall_tol)
     np.testing.assert_allclose(S.dls(J, e, lam=lam), normal_form, atol=tol)
     np.testing.assert_allclose(S.dls_svd(J, e, lam=lam), svd_form, atol=1e-12)
     np.testing.assert_allclose(S.dls(J, e, lam=lam), S.dls_svd(J, e, lam=lam), atol=tol)
