@@ -245,6 +245,114 @@ def _cmd_app(args: argparse.Namespace) -> int:
     return serve(args.notebook, port=args.port, ip=args.ip, open_browser=args.open)
 
 
+# -- reach / play (animations) --------------------------------------------------------------------
+
+ANIMATION_SUFFIXES = (".gif", ".html", ".mp4")
+
+
+def _check_out(out: str) -> Path:
+    """The output path, after checking its suffix (and that ffmpeg exists for .mp4) before any work."""
+    from .animate import ffmpeg_available
+
+    path = Path(out)
+    if path.suffix.lower() not in ANIMATION_SUFFIXES:
+        raise ValueError(f"--out {out}: choose a .gif, .html or .mp4 file")
+    if path.suffix.lower() == ".mp4" and not ffmpeg_available():
+        raise ValueError(f"--out {out}: MP4 needs the ffmpeg program, which was not found on PATH; "
+                         "install ffmpeg or write a .gif or .html instead")
+    if not path.parent.exists():
+        raise ValueError(f"--out {out}: the folder {path.parent} does not exist")
+    return path
+
+
+def _args_reach(p: argparse.ArgumentParser) -> None:
+    from .solvers import METHODS
+
+    p.add_argument("file", nargs="?", help="ASF or BVH file (default: the bundled humanoid)")
+    p.add_argument("--amc", help="AMC motion for the ASF; the solve starts from its frame --frame")
+    p.add_argument("--frame", type=int, default=None,
+                   help="the file's frame number to start from (AMC numbering; BVH from 1); default the first")
+    _add_load_args(p)
+    p.add_argument("--start", help="first bone of the chain (default lowerback, or the root's child on the "
+                                   "way to the deepest bone)")
+    p.add_argument("--end", help="end bone whose end point reaches the target (default rfingers, or the "
+                                 "deepest bone)")
+    p.add_argument("--target", type=float, nargs=3, metavar=("X", "Y", "Z"),
+                   help="target point in skeleton units (default: a reachable point near the end bone)")
+    p.add_argument("--method", default="dls", choices=list(METHODS), metavar="M",
+                   help=f"IK method, one of: {', '.join(METHODS)} (default dls)")
+    p.add_argument("--step", type=float, default=1.0, help="θ ← θ + step·Δθ (default 1)")
+    p.add_argument("--tol", type=float, default=1e-3, help="stop when |e| < tol, length units (default 1e-3)")
+    p.add_argument("--max-iter", type=int, default=200, help="at most this many iterations (default 200)")
+    p.add_argument("--lam", type=float, default=None, help="damping λ for dls / dls_svd / lm_chan")
+    p.add_argument("--max-frames", type=int, default=200,
+                   help="animate at most this many iterations, evenly spread, first and last kept (default 200)")
+    p.add_argument("--fps", type=float, default=None, help="frames per second of the output (default 8)")
+    p.add_argument("--out", required=True, help="output animation: FILE.gif, FILE.html or FILE.mp4")
+
+
+def _cmd_reach(args: argparse.Namespace) -> int:
+    from .animate import animate_solve, save_animation
+    from .chain import Chain
+    from .course import reachable_target
+    from .driver import solve
+    from .widgets import default_chain_bones
+
+    out = _check_out(args.out)
+    if args.max_frames < 2:
+        raise ValueError("--max-frames must be at least 2")
+    ld = load_inputs(args.file, args.amc, args.scale)
+    sk, motion = ld.skeleton, ld.motion
+    if motion is None:
+        if args.frame is not None:
+            raise ValueError("--frame needs a motion (--amc AMC, or a BVH file)")
+        pose: Pose = sk.rest_pose()
+    else:
+        pose = motion.pose(frame_index(motion, args.frame))
+    start, end = default_chain_bones(sk, args.start or "lowerback", args.end or "rfingers")
+    chain = Chain(sk, start=args.start or start, end=args.end or end)  # a bad name lists the valid ones
+    target = (np.array(args.target, dtype=float) if args.target is not None
+              else reachable_target(sk, pose, chain.start, chain.end))
+    res = solve(sk, pose, target, chain=chain, method=args.method, step=args.step, tol=args.tol,
+                max_iter=args.max_iter, lam=args.lam, record_poses=True)
+    anim = animate_solve(res, max_frames=args.max_frames, interval=1000.0 / (args.fps or 8.0))
+    n = anim.n_frames  # type: ignore[attr-defined]
+    if n < res.iterations + 1:
+        print(f"ikteach: note: {res.iterations + 1} recorded poses, animating {n} of them (--max-frames)",
+              file=sys.stderr)
+    save_animation(anim, out)
+    print(f"{out}: {n} frames; {chain.start} -> {chain.end}, {res.method}: {res.reason} after "
+          f"{res.iterations} iterations, |e| = {res.error:.6g}")
+    return 0
+
+
+def _args_play(p: argparse.ArgumentParser) -> None:
+    p.add_argument("file", nargs="?", help="ASF (then AMC) or BVH file (default: the bundled humanoid and its motion)")
+    p.add_argument("amc", nargs="?", help="AMC motion for the ASF")
+    _add_load_args(p)
+    p.add_argument("--skip", type=int, default=1, help="draw every K-th frame (default 1: all)")
+    p.add_argument("--fps", type=float, default=None,
+                   help="frames per second of the output (default: real time, the clip's rate / skip)")
+    p.add_argument("--out", required=True, help="output animation: FILE.gif, FILE.html or FILE.mp4")
+
+
+def _cmd_play(args: argparse.Namespace) -> int:
+    from .animate import animate_motion, save_animation
+
+    out = _check_out(args.out)
+    if args.skip < 1:
+        raise ValueError(f"--skip must be a positive integer, got {args.skip}")
+    ld = load_inputs(args.file, args.amc, args.scale)
+    if ld.motion is None:
+        raise ValueError(f"{ld.file}: play needs a motion: give the AMC file after the ASF")
+    interval = None if args.fps is None else 1000.0 / args.fps
+    anim = animate_motion(ld.skeleton, ld.motion, skip=args.skip, interval=interval)
+    save_animation(anim, out)
+    n = anim.n_frames  # type: ignore[attr-defined]
+    print(f"{out}: {n} frames of {ld.motion.n_frames} (every {args.skip}), {ld.amc or ld.file}")
+    return 0
+
+
 # -- the table of subcommands ---------------------------------------------------------------------
 
 
@@ -262,6 +370,9 @@ COMMANDS: dict[str, Command] = {
     "fk": Command("forward kinematics: every bone's end point for one frame", _args_fk, _cmd_fk),
     "app": Command("the classroom app: the interactive reaching notebook served by Voila (Ctrl-C stops it)",
                    _args_app, _cmd_app),
+    "reach": Command("solve IK and render the iterations as an animation (.gif, .html or .mp4)",
+                     _args_reach, _cmd_reach),
+    "play": Command("render a motion clip as an animation (.gif, .html or .mp4)", _args_play, _cmd_play),
 }
 
 
