@@ -193,10 +193,11 @@ def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain:
     patience : stop after this many iterations without a new lowest error (``stalled``, or
         ``diverged`` when the error ends above where it started); ``None`` runs to ``max_iter``, so
         an oscillating or diverging step size shows in full in the history.
-    window, progress_tol : only for a target beyond the chain's reach (farther than
-        ``chain.reach`` from its first pivot): stop as ``unreachable`` once the error fell by less
-        than ``progress_tol · |e|`` over the last ``window`` iterations, or is within ``tol`` of
-        the lower bound ``|t − p_0| − reach`` (the chain stretched out, pointing at the target).
+    window, progress_tol : for a target beyond the chain's reach (farther than ``chain.reach``
+        from its first pivot): stop as ``unreachable`` once the error fell by less than
+        ``progress_tol · |e|`` over the last ``window`` iterations, or is within ``tol`` of the
+        lower bound ``|t − p_0| − reach`` (the chain stretched out, pointing at the target). With
+        ``limits=True``, the same test with a DOF at its limit stops as ``limits``.
     **params : passed to the rule (``tol`` is reserved for the driver; use ``pinv_tol=``).
 
     Returns
@@ -325,6 +326,10 @@ def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain:
             continue
         if beyond and (err - gap < tol or (it >= window and errs[-1 - window] - err <= progress_tol * err)):
             reason = "unreachable"
+            break
+        if limits and it >= window and errs[-1 - window] - err <= progress_tol * err \
+                and bool(np.any((q <= lo + 1e-12) | (q >= hi - 1e-12))):
+            reason = "limits"
             break
         still = moved <= stall_tol * 1e6 and moved <= stall_tol * (1 + _norm(q))
         if still or (patience is not None and since_best >= patience):
