@@ -52,7 +52,7 @@ def load_amc(path: str | Path, sk: Skeleton, frame_time: float = 1.0 / 120.0) ->
                 raise IKFileError(path, ln, f"unknown AMC keyword {s.split()[0]!r}")
             continue
         toks = s.split()
-        if len(toks) == 1 and toks[0].lstrip("-").isdigit():
+        if len(toks) == 1 and toks[0].isascii() and toks[0].lstrip("-").isdigit():
             n = int(toks[0])
             if numbers and n <= numbers[-1]:
                 raise IKFileError(path, ln, f"frame number {n} does not follow frame {numbers[-1]}")
@@ -68,14 +68,15 @@ def load_amc(path: str | Path, sk: Skeleton, frame_time: float = 1.0 / 120.0) ->
         if name not in dof_slices:
             raise IKFileError(path, ln, f"bone {name!r} is not in the skeleton {sk.name!r}")
         if name in seen:
-            raise IKFileError(path, ln, f"bone {name!r} appears twice in frame {numbers[-1]} (first at line {seen[name]})")
+            raise IKFileError(path, ln, f"bone {name!r} appears twice in frame {numbers[-1]} "
+                                        f"(first at line {seen[name]})")
         seen[name] = ln
         idx = dof_slices[name]
         vals = toks[1:]
         if len(vals) != len(idx):
             dof = " ".join(sk.bone(name).dof) or "no DOF"
             raise IKFileError(path, ln, f"bone {name!r} has {len(idx)} DOF ({dof}) but the line has {len(vals)} values")
-        for k, t in zip(idx, vals):
+        for k, t in zip(idx, vals, strict=True):
             v = finite(t, path, ln, f"bone {name!r}")
             cur[k] = math.radians(v) if (deg and is_rot[k]) else (v if is_rot[k] else v * sk.scale)
     if not frames:
@@ -93,7 +94,7 @@ def save_amc(path: str | Path, sk: Skeleton, motion: Motion, degrees: bool = Tru
     L = [f"#!OML:ASF {sk.source or sk.name}", "# written by ikteach", ":FULLY-SPECIFIED",
          ":DEGREES" if degrees else ":RADIANS"]
     assert motion.frame_numbers is not None
-    for num, th in zip(motion.frame_numbers, motion.frames):
+    for num, th in zip(motion.frame_numbers, motion.frames, strict=True):
         L.append(str(int(num)))
         for i, n in enumerate(sk.names):
             idx = sk.bone_dofs[i]

@@ -172,8 +172,11 @@ def load_asf(path: str | Path, scale: float = 1.0) -> Skeleton:
                 if len(toks) != 4:
                     raise IKFileError(path, ln, f"direction needs 3 numbers, got {len(toks) - 1}")
                 d = np.array([finite(t, path, ln, "direction") for t in toks[1:]])
-                n = float(np.linalg.norm(d))
-                cur["direction"] = tuple(d / n) if n > 0 else (0.0, 0.0, 0.0)
+                big = float(np.abs(d).max())
+                if big > 0:  # normalise without overflow (1e300 components) or underflow
+                    d = d / big
+                    d = d / np.linalg.norm(d)
+                cur["direction"] = tuple(float(v) for v in d)
                 cur["_dir_line"] = ln
             elif k == "length":
                 if len(toks) != 2:
@@ -283,7 +286,7 @@ def load_asf(path: str | Path, scale: float = 1.0) -> Skeleton:
             raise IKFileError(path, b.get("_limits_line", b["_line"]),
                               f"bone {n!r} has {len(dofs)} DOF but {len(lims)} limits")
         conv = [(ang(lo), ang(hi)) if d in ROT_DOFS else (scale * lo, scale * hi)
-                for d, (lo, hi) in zip(dofs, lims)]
+                for d, (lo, hi) in zip(dofs, lims, strict=True)] if lims else []  # no limits: unbounded
         p = parent[n]
         poffset = (0.0, 0.0, 0.0) if p == "root" else tuple(
             scale * by_name[p]["length"] * np.asarray(by_name[p]["direction"]))
@@ -352,7 +355,7 @@ def save_asf(path: str | Path, sk: Skeleton, angle: str = "deg") -> None:
             L.append("    dof " + " ".join(b.dof))
             if b.limits:
                 parts = []
-                for d, (lo, hi) in zip(b.dof, b.limits):
+                for d, (lo, hi) in zip(b.dof, b.limits, strict=True):
                     f = conv if d in ROT_DOFS else (lambda v: v / s)
                     parts.append(f"({_g(f(lo))} {_g(f(hi))})")
                 L.append("    limits " + parts[0])

@@ -22,6 +22,7 @@ from .textfile import finite, read_lines
 _CHANNEL = {"xposition": "tx", "yposition": "ty", "zposition": "tz",
             "xrotation": "rx", "yrotation": "ry", "zrotation": "rz"}
 _CHANNEL_OUT = {v: k.capitalize() for k, v in _CHANNEL.items()}
+_MAX_DEPTH = 400  # joint nesting (the reader recurses; real skeletons are < 30 deep)
 
 
 class _Tokens:
@@ -51,6 +52,14 @@ class _Tokens:
             raise IKFileError(self.path, ln, f"expected {word!r}, got {t!r}")
         return ln
 
+    def rest_of_line(self, ln: int) -> list[tuple[str, int]]:
+        """The remaining tokens of line ``ln`` (consumed)."""
+        out = []
+        while self.i < len(self.toks) and self.toks[self.i][1] == ln:
+            out.append(self.toks[self.i])
+            self.i += 1
+        return out
+
     def peek(self) -> str | None:
         return self.toks[self.i][0] if self.i < len(self.toks) else None
 
@@ -74,7 +83,9 @@ def load_bvh(path: str | Path, scale: float = 1.0) -> tuple[Skeleton, Motion]:
             vals.append(scale * finite(t, path, ln, f"OFFSET of {what}"))
         return (vals[0], vals[1], vals[2])
 
-    def joint(parent: int | None, ln0: int) -> None:
+    def joint(parent: int | None, ln0: int, depth: int = 0) -> None:
+        if depth > _MAX_DEPTH:
+            raise IKFileError(path, ln0, f"joints nested more than {_MAX_DEPTH} levels deep")
         name, ln = tk.next("a joint name")
         if name == "{":
             raise IKFileError(path, ln, "a joint needs a name before '{'")
@@ -90,11 +101,14 @@ def load_bvh(path: str | Path, scale: float = 1.0) -> tuple[Skeleton, Motion]:
         if t.upper() != "CHANNELS":
             raise IKFileError(path, ln, f"expected 'CHANNELS' in joint {name!r}, got {t!r}")
         t, ln = tk.next("the channel count")
-        if not t.isdigit():
+        if not (t.isascii() and t.isdigit()):
             raise IKFileError(path, ln, f"bad channel count {t!r} in joint {name!r}")
+        listed = tk.rest_of_line(ln)
+        if len(listed) != int(t):
+            raise IKFileError(path, ln, f"CHANNELS {t} but {len(listed)} channel names follow on the line "
+                                        f"in joint {name!r} (channel count mismatch)")
         chans = []
-        for _ in range(int(t)):
-            c, cl = tk.next(f"a channel name of joint {name!r}")
+        for c, cl in listed:
             if c.lower() not in _CHANNEL:
                 raise IKFileError(path, cl, f"unknown channel {c!r} in joint {name!r}")
             chans.append(_CHANNEL[c.lower()])
@@ -108,7 +122,7 @@ def load_bvh(path: str | Path, scale: float = 1.0) -> tuple[Skeleton, Motion]:
                 return
             if u == "JOINT":
                 j["children"].append(len(joints))
-                joint(me, ln)
+                joint(me, ln, depth + 1)
             elif u == "END":
                 tk.expect("Site")
                 tk.expect("{")
@@ -154,7 +168,7 @@ def load_bvh(path: str | Path, scale: float = 1.0) -> tuple[Skeleton, Motion]:
         raise IKFileError(path, ml, "MOTION needs 'Frames: N' and 'Frame Time: T' lines")
     (ln1, s1), (ln2, s2) = rest[0], rest[1]
     p1 = s1.split()
-    if len(p1) != 2 or p1[0].lower() != "frames:" or not p1[1].isdigit():
+    if len(p1) != 2 or p1[0].lower() != "frames:" or not (p1[1].isascii() and p1[1].isdigit()):
         raise IKFileError(path, ln1, f"expected 'Frames: N', got {s1[:40]!r}")
     nframes = int(p1[1])
     p2 = s2.split()
@@ -164,9 +178,12 @@ def load_bvh(path: str | Path, scale: float = 1.0) -> tuple[Skeleton, Motion]:
     if ft <= 0:
         raise IKFileError(path, ln2, f"Frame Time must be positive, got {p2[2]}")
     data = rest[2:]
-    if len(data) != nframes:
-        raise IKFileError(path, data[-1][0] if data else ln2,
-                          f"'Frames: {nframes}' but {len(data)} frame lines follow")
+    if len(data) < nframes:
+        raise IKFileError(path, ln1, f"'Frames: {nframes}' but only {len(data)} frame lines follow "
+                                     f"(frame count mismatch; file truncated?)")
+    if len(data) > nframes:
+        raise IKFileError(path, data[nframes][0], f"frame line {nframes + 1} is beyond 'Frames: {nframes}' "
+                                                  f"(frame count mismatch)")
     # file channel order (joint order as in the file) -> topological theta index
     file_cols = []
     for j in joints:
@@ -182,7 +199,7 @@ def load_bvh(path: str | Path, scale: float = 1.0) -> tuple[Skeleton, Motion]:
         try:
             vals = np.array(toks, dtype=float)
         except ValueError:
-            bad = next(t for t in toks if not _isfloat(t))
+            bad = next((t for t in toks if not _isfloat(t)), toks[0])
             raise IKFileError(path, ln, f"bad number {bad!r} in frame {f + 1}") from None
         if not np.all(np.isfinite(vals)):
             raise IKFileError(path, ln, f"non-finite value in frame {f + 1}")

@@ -60,18 +60,57 @@ def _theta_of(sk: Skeleton, pose: Pose | Motion | ArrayLike) -> NDArray[np.float
     return th
 
 
-def local_rotations(sk: Skeleton, theta: NDArray[np.float64]) -> NDArray[np.float64]:
-    """``L_i = C_i M_i C_i⁻¹`` for every bone: ``(…, bones, 3, 3)``."""
+@dataclass(frozen=True)
+class _Plan:
+    """Index arrays that make FK a few batched array operations (no Python loop over frames).
+
+    ``c_identity[i]``: bone ``i``'s ``C`` is the identity (BVH, built in code), so ``C M C⁻¹ = M``.
+    ``trans_*``: bone, axis and theta index of every translational DOF. ``levels``: the bones
+    grouped by depth in the tree (with their parents), so a whole level is composed at once.
+    """
+
+    c_identity: NDArray[np.bool_]
+    trans_bone: NDArray[np.intp]
+    trans_axis: NDArray[np.intp]
+    trans_dof: NDArray[np.intp]
+    levels: tuple[tuple[NDArray[np.intp], NDArray[np.intp]], ...]
+
+
+def _plan(sk: Skeleton) -> _Plan:
+    B = sk.n_bones
+    c_identity = np.all(sk.C == np.eye(3), axis=(1, 2))
+    tb = [i for i in range(B) for _ in sk.trans_idx[i]]
+    ta = [int(a) for i in range(B) for a in sk.trans_axes[i]]
+    td = [int(j) for i in range(B) for j in sk.trans_idx[i]]
+    depth = np.zeros(B, dtype=np.intp)
+    for i in range(1, B):  # topological order: the parent's depth is already known
+        depth[i] = depth[sk.parent[i]] + 1
+    levels = []
+    for d in range(1, int(depth.max(initial=0)) + 1):
+        idx = np.flatnonzero(depth == d)
+        levels.append((idx, sk.parent[idx].astype(np.intp)))
+    return _Plan(c_identity, np.array(tb, dtype=np.intp), np.array(ta, dtype=np.intp),
+                 np.array(td, dtype=np.intp), tuple(levels))
+
+
+def local_rotations(sk: Skeleton, theta: NDArray[np.float64], plan: _Plan | None = None) -> NDArray[np.float64]:
+    """``L_i = C_i M_i C_i⁻¹`` for every bone: ``(…, bones, 3, 3)``; ``M_i`` in matrix order.
+
+    One batched product per (bone, rotation) over all frames at once; bones with fewer rotations
+    do no identity products (cheaper than padding every bone to three rotations).
+    """
+    plan = plan or _plan(sk)
     lead = theta.shape[:-1]
-    L = np.broadcast_to(np.eye(3), lead + (sk.n_bones, 3, 3)).copy()
+    L = np.empty(lead + (sk.n_bones, 3, 3))
     for i in range(sk.n_bones):
         idx = sk.rot_idx[i]
         if len(idx) == 0:
+            L[..., i, :, :] = np.eye(3)
             continue
         M = axis_rotation(int(sk.rot_axes[i][0]), theta[..., idx[0]])
         for k in range(1, len(idx)):
             M = M @ axis_rotation(int(sk.rot_axes[i][k]), theta[..., idx[k]])
-        L[..., i, :, :] = sk.C[i] @ M @ sk.Cinv[i]
+        L[..., i, :, :] = M if plan.c_identity[i] else sk.C[i] @ M @ sk.Cinv[i]
     return L
 
 
@@ -80,23 +119,22 @@ def forward_kinematics(sk: Skeleton, pose: Pose | Motion | ArrayLike) -> FKResul
 
     ``pose``: a :class:`Pose`, a :class:`Motion`, or ``theta`` of shape ``(n_dof,)`` or
     ``(frames, n_dof)``. Units: those of the skeleton (file units times ``scale``).
+    Vectorised: the Python loops run over bones and tree depth levels, never over frames.
     """
     theta = _theta_of(sk, pose)
+    plan = _plan(sk)
     lead = theta.shape[:-1]
-    L = local_rotations(sk, theta)
+    L = local_rotations(sk, theta, plan)
+    t = np.broadcast_to(sk.offset, lead + (sk.n_bones, 3)).copy()  # t_i + τ_i
+    if len(plan.trans_dof):
+        t[..., plan.trans_bone, plan.trans_axis] += theta[..., plan.trans_dof]
     W = np.empty_like(L)
     start = np.empty(lead + (sk.n_bones, 3))
-    for i in range(sk.n_bones):
-        p = int(sk.parent[i])
-        t = np.broadcast_to(sk.offset[i], lead + (3,)).copy()
-        ti = sk.trans_idx[i]
-        if len(ti):
-            t[..., sk.trans_axes[i]] += theta[..., ti]
-        if p < 0:
-            W[..., i, :, :] = L[..., i, :, :]
-            start[..., i, :] = t
-        else:
-            W[..., i, :, :] = W[..., p, :, :] @ L[..., i, :, :]
-            start[..., i, :] = start[..., p, :] + np.einsum("...ij,...j->...i", W[..., p, :, :], t)
-    end = start + np.einsum("...bij,bj->...bi", W, sk.vector)
+    W[..., 0, :, :] = L[..., 0, :, :]
+    start[..., 0, :] = t[..., 0, :]
+    for idx, par in plan.levels:
+        Wp = W[..., par, :, :]
+        W[..., idx, :, :] = Wp @ L[..., idx, :, :]
+        start[..., idx, :] = start[..., par, :] + (Wp @ t[..., idx, :, None])[..., 0]
+    end = start + (W @ sk.vector[:, :, None])[..., 0]
     return FKResult(sk, start, end, W)

@@ -28,7 +28,12 @@ def read_lines(path: str | Path, kind: str) -> list[str]:
         text = data.decode("utf-8")
     except UnicodeDecodeError:
         text = data.decode("latin-1")
-    return text.splitlines()
+    # Only \n, \r\n and \r end a line (str.splitlines would also split on \x0b, \x1c, \x85, \u2028 …,
+    # and the line numbers in error messages would no longer match what an editor shows).
+    lines = text.replace("\r\n", "\n").replace("\r", "\n").split("\n")
+    if lines[-1] == "":
+        lines.pop()
+    return lines
 
 
 def strip_comment(line: str) -> str:

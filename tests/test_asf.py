@@ -96,3 +96,16 @@ def test_bundled_humanoid_loads() -> None:
     assert {"lowerback", "rfingers", "lhand", "head", "ltoes"} <= set(sk.names)
     assert motion.n_frames > 1
     assert np.all(np.isfinite(motion.frames))
+
+
+def test_bone_with_dof_but_no_limits_is_unbounded(tmp_path, data) -> None:
+    """Found by the mutation test: deleting a one-line ``limits`` leaves a bone with DOF and no limits."""
+    lines = (data / "asf/09-run.asf").read_text().splitlines()
+    k = next(i for i, ln in enumerate(lines) if ln.strip() == "name ltibia")
+    k += next(j for j, ln in enumerate(lines[k:]) if ln.strip().startswith("limits"))
+    p = tmp_path / "nolimits.asf"
+    p.write_text("\n".join(lines[:k] + lines[k + 1:]) + "\n")
+    sk = ikteach.load_asf(p)
+    assert sk.bone("ltibia").dof == ("rx",) and sk.bone("ltibia").limits == ()
+    i = sk.dof_index("ltibia", "rx")
+    assert sk.lower[i] == -math.inf and sk.upper[i] == math.inf

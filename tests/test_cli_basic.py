@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import argparse
 import csv
 import io
 import json
@@ -27,9 +28,11 @@ def run(capsys, *argv: str) -> tuple[int, str, str]:
 def test_parser_has_the_subcommands_in_one_table() -> None:
     assert {"info", "fk"} <= set(cli.COMMANDS)
     parser = cli.build_parser()
-    for name in cli.COMMANDS:
-        args = parser.parse_args([name])
-        assert args._run is cli.COMMANDS[name].run
+    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    assert set(sub.choices) == set(cli.COMMANDS)
+    for name, cmd in cli.COMMANDS.items():
+        assert sub.choices[name].get_default("_run") is cmd.run
+        assert cmd.run.__name__ == f"_cmd_{name}"
 
 
 def test_help_and_version(capsys) -> None:
