@@ -371,9 +371,9 @@ def _theta(sk: Skeleton, pose: Pose | ArrayLike) -> NDArray[np.float64]:
 
 
 def jacobian(sk: Skeleton, pose: Pose | ArrayLike, chain: Chain) -> NDArray[np.float64]:
-    """Analytic Jacobian ``J = ∂e/∂q`` ``(3·n_effectors, chain.n_dof)`` at ``pose``.
+    """Analytic Jacobian :math:`J = ∂e/∂θ` ``(3·n_effectors, chain.n_dof)`` at ``pose``.
 
-    Column ``k`` is ``a_k × (e − p_i)`` (rotations, radians) or ``W_p e_k`` (translations); units:
+    Column ``k`` is :math:`a_k × (e − p_i)` (rotations, radians) or :math:`W_p e_k` (translations); units:
     skeleton length per radian.
     """
     th = _theta(sk, pose)
