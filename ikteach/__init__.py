@@ -11,6 +11,7 @@ from .analysis import (
 )
 from .animate import animate_motion, animate_solve, save_animation, to_html
 from .asf import load_asf, save_asf
+from .batch import BatchResult, solve_batch
 from .builders import planar_arm, serial_chain
 from .bundled import default_paths, load_default
 from .bvh import load_bvh, save_bvh
@@ -21,6 +22,9 @@ from .driver import IKHistory, IKResult, solve
 from .errors import BoneNameError, FrameIndexError, IKFileError, IKTeachError
 from .fk import FKResult, forward_kinematics
 from .jacobian import ChainKinematics, effector_points, jacobian, numerical_jacobian
+from .motion_ik import (
+    MotionIKResult, blend_weights, extremities, hold_motion, pick_bone, reach_in_motion, smoothstep,
+)
 from .plots import plot_damping_sweep, plot_error_curves, plot_joint_trajectories, plot_step_sweep
 from .rotation import Rx, Ry, Rz
 from .skeleton import Bone, Motion, Pose, Skeleton
@@ -30,8 +34,10 @@ from .widgets import ReachPanel
 __version__ = "0.1.0"
 
 __all__ = [
+    "BatchResult", "solve_batch",
     "BenchmarkRow", "DampingSweep", "TrackResult", "benchmark", "condition_number", "damping_sweep", "manipulability",
     "random_reachable_targets", "singular_values", "track", "dof_axes", "with_all_rotations",
+    "MotionIKResult", "blend_weights", "extremities", "hold_motion", "pick_bone", "reach_in_motion", "smoothstep",
     "METHODS", "SOLVERS", "Chain", "CourseSetup", "course_setup", "ChainKinematics", "IKHistory", "IKResult", "SingularJacobianError",
     "effector_points", "jacobian", "numerical_jacobian", "solve", "tree_path",
     "Bone", "BoneNameError", "FKResult", "FrameIndexError", "IKFileError", "IKTeachError", "Motion", "Pose",

@@ -168,8 +168,8 @@ def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain:
           clamp_angle: float | None = None, limits: bool = False, record_poses: bool = False,
           secondary: Callable[[Array], Array] | None = None,
           jacobian: Callable[[Skeleton, Array, Chain], Array] | None = None,
-          stall_tol: float = 1e-12, patience: int | None = 20, window: int = 5,
-          progress_tol: float = 1e-3, **params: Any) -> IKResult:
+          stall_tol: float = 1e-12, patience: int | None = 20, window: int = 10,
+          progress_tol: float = 1e-4, **params: Any) -> IKResult:
     """Solve IK: move the chain's DOF so that its end point(s) reach ``target``.
 
     Each iteration takes the error :math:`e = t − e(θ)`, asks the rule for :math:`Δθ(J, e)` and

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -163,10 +164,52 @@ class ChainKinematics:
             return np.array(self._P0[parent]) + Wp @ t
         return np.array(self.frames(self.theta[self.chain.dof], jac=False)[3][s])
 
+    def evaluate_many(self, Q: ArrayLike, jac: bool = True) -> tuple[NDArray[np.float64], NDArray[np.float64] | None]:
+        """:meth:`evaluate` for a 2-D batch ``Q`` ``(N, n_dof)``: the float lines of
+        :meth:`frames` run on length-``N`` arrays (one NumPy call per scalar operation, whatever
+        ``N``), faster than the 3×3-matrix form for large ``N``."""
+        Q = np.asarray(Q, dtype=float)
+        N = Q.shape[0]
+        qs = list(np.ascontiguousarray(Q.T))
+        W = list(self._W0)
+        P = list(self._P0)
+        axes: list | None = [] if jac else None
+        taxes: list | None = [] if jac else None
+        _run(self._moving_ops, self._fixed, W, P, qs, self._th, axes, taxes, np.cos, np.sin)
+        x = np.empty((N, self.n_eff, 3))
+        for l, (s, v0, v1, v2) in enumerate(self._prog.eff_v):
+            a0, a1, a2, b0, b1, b2, c0, c1, c2 = W[s]
+            p0, p1, p2 = P[s]
+            x[:, l, 0] = p0 + a0 * v0 + b0 * v1 + c0 * v2
+            x[:, l, 1] = p1 + a1 * v0 + b1 * v1 + c1 * v2
+            x[:, l, 2] = p2 + a2 * v0 + b2 * v1 + c2 * v2
+        if not jac:
+            return x, None
+        J = np.zeros((N, 3 * self.n_eff, self.n_dof))
+        drives = self._prog.drives_of
+        for l in range(self.n_eff):
+            x0, x1, x2 = x[:, l, 0], x[:, l, 1], x[:, l, 2]
+            for col, s, (u0, u1, u2) in axes:  # type: ignore[union-attr]
+                if l in drives[s]:
+                    p0, p1, p2 = P[s]
+                    r0, r1, r2 = x0 - p0, x1 - p1, x2 - p2
+                    J[:, 3 * l, col] = u1 * r2 - u2 * r1
+                    J[:, 3 * l + 1, col] = u2 * r0 - u0 * r2
+                    J[:, 3 * l + 2, col] = u0 * r1 - u1 * r0
+            for col, s, (u0, u1, u2) in taxes:  # type: ignore[union-attr]
+                if l in drives[s]:
+                    J[:, 3 * l, col], J[:, 3 * l + 1, col], J[:, 3 * l + 2, col] = u0, u1, u2
+        return x, J
+
     # -- any batch of poses, array code ----------------------------------------------------------
     def evaluate(self, q: ArrayLike, jac: bool = True) -> tuple[NDArray[np.float64], NDArray[np.float64] | None]:
-        """Effector points ``x`` ``(…, n_eff, 3)`` and, if ``jac``, ``J`` ``(…, 3·n_eff, n_dof)``."""
+        """Effector points ``x`` ``(…, n_eff, 3)`` and, if ``jac``, ``J`` ``(…, 3·n_eff, n_dof)``.
+
+        The 3×3-matrix form of the equations (``G ← G · R_k``); a 2-D batch goes to
+        :meth:`evaluate_many` (same numbers, fewer NumPy calls)."""
         q = np.asarray(q, dtype=float)
+        if q.ndim == 2 and q.shape[0] > 1:
+            return self.evaluate_many(q, jac)
         lead = q.shape[:-1]
         eye = np.eye(3)
         Ws: list[NDArray[np.float64]] = []
@@ -246,7 +289,7 @@ def _mm9(A: tuple, B: tuple) -> tuple:
 
 
 def _run(ops: list, fixed: dict, W: list, P: list, q: list | None, th: list,
-         axes: list | None, taxes: list | None) -> None:
+         axes: list | None, taxes: list | None, cos: Any = math.cos, sin: Any = math.sin) -> None:
     """The bones of :meth:`ChainKinematics.frames`, on floats: fill ``W[s]``, ``P[s]``, collect axes.
 
     ``start = start_p + W_p (t + τ)``; ``W = W_p C R(o_0) … C⁻¹``, where ``G R_x`` changes only
@@ -254,8 +297,9 @@ def _run(ops: list, fixed: dict, W: list, P: list, q: list | None, th: list,
     ``R_z``); the axis of a DOF is the column ``g_k`` just before its own rotation.
     ``W`` is stored as 9 floats column after column: ``(a0, a1, a2)`` is column x, ``b`` y, ``c`` z;
     index ``-1`` of ``W``/``P`` holds the identity and the origin (the root's parent).
+    With ``q`` a list of arrays (one per DOF) and ``cos, sin = np.cos, np.sin`` the same lines
+    run over a whole batch of poses at once (:meth:`ChainKinematics.evaluate_many`).
     """
-    cos, sin = math.cos, math.sin
     for s, parent, off, trans, C, Cinv, rot in ops:
         Wp = W[parent]
         a0, a1, a2, b0, b1, b2, c0, c1, c2 = Wp
