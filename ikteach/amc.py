@@ -27,61 +27,72 @@ def load_amc(path: str | Path, sk: Skeleton, frame_time: float = 1.0 / 120.0) ->
     path = Path(path)
     lines = read_lines(path, "AMC")
     deg = sk.meta.get("angle_unit", "deg") == "deg" if sk.fmt == "asf" else True
-    dof_slices = {n: sk.bone_dofs[i] for i, n in enumerate(sk.names)}
-    is_rot = sk.dof_is_rot
-    frames: list[np.ndarray] = []
+    dof_cols = {n: sk.bone_dofs[i].tolist() for i, n in enumerate(sk.names)}
+    # Values are gathered as flat (frame, column, value) lists and placed with one array assignment;
+    # each line is converted with float() in one go, and checked for NaN/inf by the sum of its values
+    # (finite sum → all finite; otherwise the slow per-token path finds and names the culprit).
+    rows: list[int] = []
+    cols: list[int] = []
+    vals: list[float] = []
     numbers: list[int] = []
-    cur: np.ndarray | None = None
     seen: dict[str, int] = {}
-    header = True
+    isfinite = math.isfinite
     for ln, raw in enumerate(lines, start=1):
-        s = strip_comment(raw)
+        s = strip_comment(raw) if "#" in raw else raw.strip()
         if not s:
             continue
-        if s.startswith(":"):
-            if not header:
+        if s[0] == ":":
+            if numbers:
                 raise IKFileError(path, ln, f"header keyword {s!r} after the first frame")
             key = s.split()[0].upper()
             if key == ":DEGREES":
                 deg = True
             elif key == ":RADIANS":
                 deg = False
-            elif key == ":FULLY-SPECIFIED":
-                pass
-            else:
+            elif key != ":FULLY-SPECIFIED":
                 raise IKFileError(path, ln, f"unknown AMC keyword {s.split()[0]!r}")
             continue
         toks = s.split()
-        if len(toks) == 1 and toks[0].isascii() and toks[0].lstrip("-").isdigit():
-            n = int(toks[0])
+        name = toks[0]
+        if len(toks) == 1 and name.isascii() and name.lstrip("-").isdigit():
+            n = int(name)
             if numbers and n <= numbers[-1]:
                 raise IKFileError(path, ln, f"frame number {n} does not follow frame {numbers[-1]}")
-            header = False
-            cur = np.zeros(sk.n_dof)
-            frames.append(cur)
             numbers.append(n)
             seen = {}
             continue
-        if cur is None:
+        if not numbers:
             raise IKFileError(path, ln, f"{s[:40]!r} before the first frame number")
-        name = toks[0]
-        if name not in dof_slices:
+        idx = dof_cols.get(name)
+        if idx is None:
             raise IKFileError(path, ln, f"bone {name!r} is not in the skeleton {sk.name!r}")
         if name in seen:
             raise IKFileError(path, ln, f"bone {name!r} appears twice in frame {numbers[-1]} "
                                         f"(first at line {seen[name]})")
         seen[name] = ln
-        idx = dof_slices[name]
-        vals = toks[1:]
-        if len(vals) != len(idx):
+        if len(toks) - 1 != len(idx):
             dof = " ".join(sk.bone(name).dof) or "no DOF"
-            raise IKFileError(path, ln, f"bone {name!r} has {len(idx)} DOF ({dof}) but the line has {len(vals)} values")
-        for k, t in zip(idx, vals, strict=True):
-            v = finite(t, path, ln, f"bone {name!r}")
-            cur[k] = math.radians(v) if (deg and is_rot[k]) else (v if is_rot[k] else v * sk.scale)
-    if not frames:
+            raise IKFileError(path, ln, f"bone {name!r} has {len(idx)} DOF ({dof}) but the line has "
+                                        f"{len(toks) - 1} values")
+        try:
+            v = [float(t) for t in toks[1:]]
+        except ValueError:
+            v = []
+        if len(v) != len(idx) or not isfinite(sum(v)):
+            v = [finite(t, path, ln, f"bone {name!r}") for t in toks[1:]]  # raises, naming the token
+        rows.extend([len(numbers) - 1] * len(idx))
+        cols.extend(idx)
+        vals.extend(v)
+    if not numbers:
         raise IKFileError(path, None, "no frames (expected a frame number line, then bone lines)")
-    return Motion(sk, np.array(frames), np.array(numbers), frame_time=frame_time, source=str(path))
+    frames = np.zeros((len(numbers), sk.n_dof))
+    frames[rows, cols] = vals
+    rot = sk.dof_is_rot
+    if deg:
+        frames[:, rot] = np.radians(frames[:, rot])
+    if sk.scale != 1.0:
+        frames[:, ~rot] *= sk.scale
+    return Motion(sk, frames, np.array(numbers), frame_time=frame_time, source=str(path))
 
 
 def save_amc(path: str | Path, sk: Skeleton, motion: Motion, degrees: bool = True) -> None:
