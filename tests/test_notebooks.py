@@ -1,0 +1,93 @@
+"""Every course notebook runs top to bottom from a fresh kernel, on the bundled skeleton and on the
+course homework files (``../shared/data``), with no error output; and committed notebooks carry no
+outputs or execution counts.
+
+The claims of each notebook are ``assert`` cells inside it, so running it is testing them. A
+notebook runs in a temporary working directory (nothing it writes lands in the repository) with
+``MPLBACKEND=Agg``. ``IKTEACH_NB_MAX_SECONDS`` (default 90) bounds one notebook's wall time: the
+course budget is 30 s per notebook on a quiet machine, the bound leaves room for a busy one.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from pathlib import Path
+
+import nbformat
+import pytest
+from nbclient import NotebookClient
+
+REPO = Path(__file__).resolve().parent.parent
+DATA = (REPO / ".." / "shared" / "data").resolve()
+DATA_MISSING_REASON = f"course data not found at {DATA} (expected ../shared/data next to the repository)"
+NOTEBOOKS = sorted((REPO / "notebooks").glob("*.ipynb"))
+IDS = [p.stem for p in NOTEBOOKS]
+MAX_SECONDS = float(os.environ.get("IKTEACH_NB_MAX_SECONDS", "90"))
+
+COURSE_ENV = {
+    "IKTEACH_ASF": str(DATA / "asf" / "nycu_skeleton.asf"),
+    "IKTEACH_AMC": str(DATA / "amc" / "nycu_IK.amc"),
+    "IKTEACH_SCALE": "0.4",
+}
+
+
+def _clean_env(monkeypatch: pytest.MonkeyPatch) -> None:
+    for k in list(os.environ):
+        if k.startswith("IKTEACH_") and k != "IKTEACH_NB_MAX_SECONDS":
+            monkeypatch.delenv(k)
+    monkeypatch.setenv("MPLBACKEND", "Agg")
+
+
+def _errors(nb: nbformat.NotebookNode) -> list[str]:
+    out = []
+    for i, cell in enumerate(nb.cells):
+        for o in cell.get("outputs", []) if cell.cell_type == "code" else []:
+            if o.output_type == "error":
+                out.append(f"cell {i}: {o.ename}: {o.evalue}\n{cell.source[:300]}")
+            elif o.output_type == "stream" and o.get("name") == "stderr" and "Traceback" in o.text:
+                out.append(f"cell {i}: traceback on stderr\n{o.text[-500:]}")
+    return out
+
+
+def _run(path: Path, tmp_path: Path) -> float:
+    nb = nbformat.read(path, as_version=4)
+    client = NotebookClient(nb, timeout=180, kernel_name="python3", allow_errors=True,
+                            resources={"metadata": {"path": str(tmp_path)}})
+    t0 = time.perf_counter()
+    client.execute()
+    seconds = time.perf_counter() - t0
+    errs = _errors(nb)
+    assert not errs, f"{path.name} has error outputs:\n" + "\n\n".join(errs)
+    assert seconds <= MAX_SECONDS, f"{path.name} took {seconds:.1f} s (> {MAX_SECONDS:g} s)"
+    print(f"{path.name}: {seconds:.1f} s")
+    return seconds
+
+
+def test_there_are_notebooks() -> None:
+    assert len(NOTEBOOKS) >= 5, NOTEBOOKS
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
+def test_notebook_runs_on_bundled_skeleton(path: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    _clean_env(monkeypatch)
+    _run(path, tmp_path)
+
+
+@pytest.mark.skipif(not DATA.is_dir(), reason=DATA_MISSING_REASON)
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
+def test_notebook_runs_on_course_files(path: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    _clean_env(monkeypatch)
+    for k, v in COURSE_ENV.items():
+        monkeypatch.setenv(k, v)
+    _run(path, tmp_path)
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
+def test_committed_notebook_has_no_outputs(path: Path) -> None:
+    nb = nbformat.read(path, as_version=4)
+    nbformat.validate(nb)
+    assert nb.metadata.get("kernelspec", {}).get("name") == "python3"
+    dirty = [i for i, c in enumerate(nb.cells)
+             if c.cell_type == "code" and (c.get("outputs") or c.get("execution_count") is not None)]
+    assert not dirty, f"{path.name}: cells {dirty} carry outputs or execution counts (clear them before committing)"
