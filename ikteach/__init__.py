@@ -11,6 +11,7 @@ from .analysis import (
 )
 from .animate import animate_motion, animate_solve, save_animation, to_html
 from .asf import load_asf, save_asf
+from .batch import BatchResult, solve_batch
 from .builders import planar_arm, serial_chain
 from .bundled import default_paths, load_default
 from .bvh import load_bvh, save_bvh
@@ -33,6 +34,7 @@ from .widgets import ReachPanel
 __version__ = "0.1.0"
 
 __all__ = [
+    "BatchResult", "solve_batch",
     "BenchmarkRow", "DampingSweep", "TrackResult", "benchmark", "condition_number", "damping_sweep", "manipulability",
     "random_reachable_targets", "singular_values", "track", "dof_axes", "with_all_rotations",
     "MotionIKResult", "blend_weights", "extremities", "hold_motion", "pick_bone", "reach_in_motion", "smoothstep",

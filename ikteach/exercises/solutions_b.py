@@ -37,3 +37,19 @@ def central_difference(f, q: Array, h: float) -> Array:  # type: ignore[no-untyp
 def update_degrees(theta_deg: Array, dtheta_rad: Array) -> Array:
     """``theta_deg + degrees(dtheta_rad)``."""
     return np.asarray(theta_deg, dtype=float) + np.degrees(dtheta_rad)
+
+
+# notebook 8 ---------------------------------------------------------------------------------------
+def nullspace_step(J: Array, e: Array, phi: Array) -> Array:
+    """``Δθ = J⁺ e + (I − J⁺ J) φ``."""
+    P = np.linalg.pinv(J)
+    return P @ e + phi - P @ (J @ phi)
+
+
+def blend_weights(n_frames: int, start: int, stop: int, ramp: int) -> Array:
+    """Smooth-step ramps ``3u² − 2u³`` in over ``[start, start + ramp]`` and out over ``[stop − ramp, stop]``."""
+    f = np.arange(n_frames, dtype=float)
+    up = np.clip((f - start) / ramp, 0, 1)
+    down = np.clip((stop - f) / ramp, 0, 1)
+    u = np.minimum(up, down)
+    return u * u * (3 - 2 * u)
