@@ -4,6 +4,8 @@ Subcommands::
 
     ikteach info [FILE] [--amc AMC] [--scale S] [--json]
     ikteach fk [ASF [AMC] | BVH] [--frame N] [--scale S] [--json | --csv]
+    ikteach solve [ASF | BVH] [--amc AMC --frame N] [--scale S] --start B --end B --target X Y Z
+                  [--method M --step S --tol T --max-iter N --lam L --limits] [--json]
 
 With no file, the bundled humanoid and its motion are used. ``--json`` prints exactly one JSON
 object on stdout. Problems (a bad file, a bone or frame that does not exist) are printed to stderr
@@ -326,6 +328,72 @@ def _cmd_reach(args: argparse.Namespace) -> int:
     return 0
 
 
+# -- solve ------------------------------------------------------------------------------------------
+
+
+def _args_solve(p: argparse.ArgumentParser) -> None:
+    from .solvers import METHODS
+
+    p.add_argument("file", nargs="?", help="ASF or BVH file (default: the bundled humanoid)")
+    p.add_argument("--amc", help="AMC motion for the ASF; the solve starts from its frame --frame")
+    p.add_argument("--frame", type=int, default=None,
+                   help="the file's frame number to start from (AMC numbering; BVH from 1); default the first")
+    _add_load_args(p)
+    p.add_argument("--start", required=True, help="first bone of the chain (e.g. lowerback)")
+    p.add_argument("--end", required=True, help="end bone whose end point reaches the target (e.g. rfingers)")
+    p.add_argument("--target", type=float, nargs=3, metavar=("X", "Y", "Z"), required=True,
+                   help="target point in skeleton units (after --scale)")
+    p.add_argument("--method", default="dls", choices=list(METHODS), metavar="M",
+                   help=f"IK method, one of: {', '.join(METHODS)} (default dls)")
+    p.add_argument("--step", type=float, default=1.0, help="θ ← θ + step·Δθ (default 1)")
+    p.add_argument("--tol", type=float, default=1e-3, help="stop when |e| < tol, length units (default 1e-3)")
+    p.add_argument("--max-iter", type=int, default=200, help="at most this many iterations (default 200)")
+    p.add_argument("--lam", type=float, default=None, help="damping λ for dls / dls_svd / lm_chan")
+    p.add_argument("--limits", action="store_true", help="keep every angle inside the ASF limits")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+
+
+def _cmd_solve(args: argparse.Namespace) -> int:
+    from .chain import Chain
+    from .driver import solve
+
+    ld = load_inputs(args.file, args.amc, args.scale)
+    sk, motion = ld.skeleton, ld.motion
+    if motion is None:
+        if args.frame is not None:
+            raise ValueError("--frame needs a motion (--amc AMC, or a BVH file)")
+        pose: Pose = sk.rest_pose()
+        frame = None
+    else:
+        i = frame_index(motion, args.frame)
+        pose = motion.pose(i)
+        assert motion.frame_numbers is not None
+        frame = int(motion.frame_numbers[i])
+    chain = Chain(sk, start=args.start, end=args.end)  # a bad name lists the valid ones
+    res = solve(sk, pose, np.array(args.target, dtype=float), chain=chain, method=args.method, step=args.step,
+                tol=args.tol, max_iter=args.max_iter, lam=args.lam, limits=args.limits)
+    end = forward_kinematics(sk, res.pose).end_of(chain.end)
+    if args.json:
+        print_json({
+            "file": ld.file, "amc": ld.amc, "frame": frame, "scale": sk.scale,
+            "chain": {"start": chain.start, "end": chain.end, "bones": list(chain.bones), "n_dof": chain.n_dof,
+                      "reach": chain.reach},
+            "method": res.method, "step": args.step, "tol": args.tol, "max_iter": args.max_iter,
+            "lam": args.lam, "limits": args.limits,
+            "success": bool(res.success), "reason": res.reason, "message": res.message,
+            "iterations": int(res.iterations), "error": float(res.error),
+            "target": _vec(res.target[0]), "end_point": _vec(end),
+            "seconds": res.seconds, "pose": res.pose.as_dict(),
+        })
+    else:
+        print(f"{chain.start} -> {chain.end} ({chain.n_dof} DOF), {res.method}: {res.reason} after "
+              f"{res.iterations} iterations, |e| = {res.error:.6g}")
+        print(f"end point {' '.join(f'{v:.6g}' for v in end)}; target {' '.join(f'{v:.6g}' for v in res.target[0])}")
+        if not res.success:
+            print(f"({res.message})")
+    return 0  # a finished solve, converged or not (see success / reason); errors exit 2
+
+
 def _args_play(p: argparse.ArgumentParser) -> None:
     p.add_argument("file", nargs="?", help="ASF (then AMC) or BVH file (default: the bundled humanoid and its motion)")
     p.add_argument("amc", nargs="?", help="AMC motion for the ASF")
@@ -373,6 +441,8 @@ COMMANDS: dict[str, Command] = {
     "reach": Command("solve IK and render the iterations as an animation (.gif, .html or .mp4)",
                      _args_reach, _cmd_reach),
     "play": Command("render a motion clip as an animation (.gif, .html or .mp4)", _args_play, _cmd_play),
+    "solve": Command("solve IK for one target: the final pose, end point, reason and error", _args_solve,
+                     _cmd_solve),
 }
 
 

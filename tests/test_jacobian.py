@@ -72,7 +72,8 @@ def odd_skeleton() -> ik.Skeleton:
     """Axis orders other than XYZ, odd DOF subsets and orders, a BVH-style matrix order."""
     deg = np.radians
     bones = [
-        ik.Bone("root", None, dof=("tx", "ty", "tz", "rz", "rx", "ry"), axis=tuple(deg([10, -20, 30])), axis_order="ZXY"),
+        ik.Bone("root", None, dof=("tx", "ty", "tz", "rz", "rx", "ry"), axis=tuple(deg([10, -20, 30])),
+                axis_order="ZXY"),
         ik.Bone("a", "root", direction=(0, 1, 0), length=1.0, axis=tuple(deg([35, 12, -50])), axis_order="ZYX",
                 dof=("rx", "rz")),
         ik.Bone("b", "a", direction=(0.6, 0.8, 0), length=0.7, axis=tuple(deg([-15, 60, 5])), axis_order="YZX",
