@@ -183,25 +183,27 @@ class BenchmarkRow:
         return (self.method, self.n, self.success_pct, self.mean_iterations, self.seconds_per_solve * 1e3)
 
 
-def _batch_solver() -> Callable[..., Any] | None:
+def _batch_solver() -> tuple[Callable[..., Any] | None, tuple[str, ...]]:
     try:
-        from . import batch  # type: ignore[attr-defined]
-    except ImportError:
-        return None
-    return getattr(batch, "solve_batch", None)
+        from . import batch
+    except ImportError:  # pragma: no cover - the batch engine is optional
+        return None, ()
+    return getattr(batch, "solve_batch", None), tuple(getattr(batch, "BATCH_METHODS", ()))
 
 
 def benchmark(sk: Skeleton, pose: Pose | ArrayLike, chain: Chain, targets: ArrayLike,
               methods: Sequence[str], *, sample: dict[str, int] | None = None, use_batch: bool = True,
-              **solve_kw: Any) -> list[BenchmarkRow]:
+              params: dict[str, dict[str, Any]] | None = None, **solve_kw: Any) -> list[BenchmarkRow]:
     """Solve ``targets`` ``(N, 3)`` from ``pose`` with each method and summarise.
 
     ``sample``: method → how many of the targets to use (the first ones) for slow methods; the
-    row's ``n`` says how many were solved. Uses ``ikteach.solve_batch`` when it exists and
-    ``use_batch`` (its success flags and iteration counts), else a loop over :func:`solve`.
+    row's ``n`` says how many were solved. Methods that :func:`ikteach.solve_batch` vectorises
+    (``lm``, ``lm_chan``, ``dls``) use it when ``use_batch``; the others loop over :func:`solve`.
+    Solver parameters (``lam``, ``wbar``, …) that only some methods take go in ``params``:
+    method → dict. Time per solve is wall time divided by the number of targets.
     """
     T = np.asarray(targets, dtype=float)
-    batch = _batch_solver() if use_batch else None
+    batch, batch_methods = _batch_solver() if use_batch else (None, ())
     rows = []
     for m in methods:
         n = min(len(T), (sample or {}).get(m, len(T)))
@@ -209,12 +211,13 @@ def benchmark(sk: Skeleton, pose: Pose | ArrayLike, chain: Chain, targets: Array
         t0 = time.perf_counter()
         succ: Array
         iters: Array
-        if batch is not None and m != "ccd":
-            br = batch(sk, pose, Tm, chain=chain, method=m, **solve_kw)
+        kw = {**solve_kw, **(params or {}).get(m, {})}
+        if batch is not None and m in batch_methods:
+            br = batch(sk, pose, Tm, chain=chain, method=m, **kw)
             succ = np.asarray(br.success, dtype=bool)
             iters = np.asarray(br.iterations, dtype=float)
         else:
-            rs = [solve(sk, pose, t, chain=chain, method=m, **solve_kw) for t in Tm]
+            rs = [solve(sk, pose, t, chain=chain, method=m, **kw) for t in Tm]
             succ = np.array([r.success for r in rs])
             iters = np.array([r.iterations for r in rs], dtype=float)
         dt = time.perf_counter() - t0

@@ -4,6 +4,7 @@ Reference solutions live in :mod:`ikteach.exercises.solutions` (notebooks 1–5)
 :mod:`ikteach.exercises.solutions_b` (notebooks 6–10); the notebooks never import them.
 """
 
+from .benchmark import check_ranking, check_success_rate  # noqa: F401
 from .damping import check_dls, check_manipulability  # noqa: F401
 from .fk import check_error_vector, check_local_rotation, check_world_rotation  # noqa: F401
 from .jacobian import check_euler_axes, check_jacobian_column, check_planar_jacobian  # noqa: F401

@@ -53,3 +53,15 @@ def blend_weights(n_frames: int, start: int, stop: int, ramp: int) -> Array:
     down = np.clip((stop - f) / ramp, 0, 1)
     u = np.minimum(up, down)
     return u * u * (3 - 2 * u)
+
+
+# notebook 9 ---------------------------------------------------------------------------------------
+def success_rate(errors: Array, tol: float) -> float:
+    """Percent of solves whose final error is below ``tol`` (NaN counts as a failure)."""
+    e = np.asarray(errors, dtype=float)
+    return 100.0 * float(np.mean(e < tol))
+
+
+def ranking(rows: list[tuple[str, float, float]]) -> list[str]:
+    """Method names, highest success first, ties by time per solve."""
+    return [m for m, _, _ in sorted(rows, key=lambda r: (-r[1], r[2]))]
