@@ -76,9 +76,10 @@ os.environ["MPLBACKEND"] = "module://matplotlib_inline.backend_inline"
 # --- JavaScript served by the site itself ------------------------------------------------------
 fetch_js.fetch()
 mathjax_path = fetch_js.MATHJAX_JS
-nb_ipywidgets_js = {
+nb_ipywidgets_js = {  # in this order: RequireJS, where the manager's files are, the manager
     fetch_js.REQUIRE_JS: {},
-    fetch_js.WIDGETS_JS: {"data-jupyter-widgets-cdn": "_static/vendor/widgets-cdn/"},
+    "widgets-config.js": {},
+    fetch_js.WIDGETS_JS: {},
 }
 
 # --- API reference -------------------------------------------------------------------------------

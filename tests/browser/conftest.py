@@ -248,7 +248,8 @@ def docs_out_of_date() -> str | None:
     if missing:
         return f"the site has no page for {missing}"
     built = index.stat().st_mtime
-    sources = [*notebooks(), *(REPO / "docs").glob("*.md"), REPO / "docs" / "conf.py", *(REPO / "ikteach").glob("*.py")]
+    sources = [*notebooks(), *(REPO / "docs").glob("*.md"), *(REPO / "docs").glob("*.py"),
+               *(REPO / "docs" / "_static").glob("*.*"), *(REPO / "ikteach").glob("*.py")]
     newer = [p.relative_to(REPO).as_posix() for p in sources if p.stat().st_mtime > built]
     return f"{newer[:3]} changed since the site was built" if newer else None
 
