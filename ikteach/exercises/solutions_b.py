@@ -65,3 +65,14 @@ def success_rate(errors: Array, tol: float) -> float:
 def ranking(rows: list[tuple[str, float, float]]) -> list[str]:
     """Method names, highest success first, ties by time per solve."""
     return [m for m, _, _ in sorted(rows, key=lambda r: (-r[1], r[2]))]
+
+
+# notebook 7 ---------------------------------------------------------------------------------------
+def reachable(pivot: Array, target: Array, reach: float) -> bool:
+    """``|target − pivot| ≤ reach``."""
+    return bool(np.linalg.norm(np.asarray(target) - np.asarray(pivot)) <= reach)
+
+
+def step_converges(step: float) -> bool:
+    """The linear error factor ``|1 − step|`` is below 1."""
+    return bool(abs(1.0 - step) < 1.0)
