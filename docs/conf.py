@@ -16,6 +16,7 @@ import argparse
 import contextlib
 import io
 import os
+import re
 import sys
 from pathlib import Path
 
@@ -167,6 +168,18 @@ def _course_without_notebooks(app, docname: str, source: list[str]) -> None:
         )
 
 
+_CDN_FONT_AWESOME = re.compile(r"<link[^>]*maxcdn\.bootstrapcdn\.com/font-awesome[^>]*>\s*")
+
+
+def _no_cdn_links(app, pagename: str, templatename: str, context: dict, doctree) -> None:
+    """matplotlib's ``to_jshtml()`` links Font Awesome 4 from a CDN for its buttons' icons; the
+    theme's own Font Awesome already draws those icons, so the page needs no outside request."""
+    body = context.get("body")
+    if body and "maxcdn.bootstrapcdn.com" in body:
+        context["body"] = _CDN_FONT_AWESOME.sub("", body)
+
+
 def setup(app):
     app.connect("source-read", _course_without_notebooks)
+    app.connect("html-page-context", _no_cdn_links)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

@@ -53,8 +53,7 @@ def test_every_notebook_has_a_page(docs_site: str, page: Any) -> None:
 def test_page_has_no_javascript_error(docs_site: str, page: Any, name: str) -> None:
     _open(page, f"{docs_site}{name}.html")
     assert page.log.errors() == [], f"{name}.html: JavaScript errors"
-    js = [u for u in page.log.external_requests if re.search(r"mathjax|require|html-manager|widgets", u, re.I)]
-    assert not js, f"{name}.html loads its JavaScript from outside the site: {js}"
+    assert page.log.external_requests == [], f"{name}.html asks for files outside the site"
 
 
 def _pages_with(marker: str) -> list[str]:
