@@ -12,3 +12,26 @@
     } });
   }
 })();
+
+// The widgets typeset their labels with MathJax 2's `MathJax.Hub.Queue(["Typeset", Hub, el])`;
+// the site runs MathJax 3. Give them that one call, mapped onto MathJax 3's typesetPromise.
+(function () {
+  function shim() {
+    var MJ = window.MathJax;
+    if (!MJ || MJ.Hub) return;
+    MJ.Hub = {
+      Queue: function () {
+        for (var i = 0; i < arguments.length; i++) {
+          var job = arguments[i];
+          if (!Array.isArray(job) || job[0] !== "Typeset") continue;
+          var el = job[2] ? [job[2]] : undefined;
+          var ready = MJ.startup && MJ.startup.promise ? MJ.startup.promise : Promise.resolve();
+          ready.then(function () { return MJ.typesetPromise ? MJ.typesetPromise(el) : null; })
+               .catch(function (err) { console.warn("MathJax typeset of a widget label failed:", err); });
+        }
+      }
+    };
+  }
+  shim();
+  document.addEventListener("DOMContentLoaded", shim);
+})();

@@ -336,6 +336,6 @@ def app_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Server]:
     url = f"http://127.0.0.1:{port}/"
     server = start_server(cmd, f"{url}voila/static/extension.js", tmp_path_factory.mktemp("app") / "app.log",
                           cwd=REPO, env=clean_env(), timeout=120, url=url)
-    server.info["cmd"] = cmd
+    server.info.update(cmd=cmd, notebook=nb)
     yield server
     server.stop()

@@ -1,9 +1,9 @@
 """What the browser tests expect of the pages: selectors, the interactive notebook, its readout.
 
 Everything a page has to agree on with these tests lives here, in one place. The interactive
-notebook (``notebooks/07_interactive_reaching.ipynb``) shows an ``ikteach.ReachPanel`` built as
-:func:`make_panel` builds it (on ``ikteach.course_setup()``: the bundled humanoid when no
-``IKTEACH_*`` variable is set). Of the panel (``ikteach/widgets.py``) the tests use:
+notebook (``notebooks/07_interactive_reaching.ipynb``) shows an ``ikteach.ReachPanel`` named
+``panel`` (built on ``ikteach.course_setup()``: the bundled humanoid, as the servers get no
+``IKTEACH_*`` variable). Of the panel (``ikteach/widgets.py``) the tests use:
 
 - the target sliders, ipywidgets ``FloatSlider`` described ``target x`` / ``target y`` / ``target z``;
 - the ``method`` dropdown;
@@ -13,9 +13,10 @@ notebook (``notebooks/07_interactive_reaching.ipynb``) shows an ``ikteach.ReachP
 - the skeleton view, the widget with the CSS class ``ikteach-skeleton`` (an image or an ipympl
   canvas): its pixels must change when the target moves.
 
-The expected values come from an identical panel driven in-process through the same callbacks
-(``slider.value = …``, ``method_w.value = …``), checked in turn against a direct ``ikteach.solve``
-from the pose the panel solved from.
+The expected values come from the same panel in-process (:func:`notebook_panel` runs the
+notebook's code here), driven through the same callbacks (``slider.value = …``,
+``method_w.value = …``), and checked in turn against a direct ``ikteach.solve`` from the pose the
+panel solved from.
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ import os
 from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 INTERACTIVE_NOTEBOOK = "07_interactive_reaching.ipynb"
@@ -115,13 +117,43 @@ def bundled_environment() -> Iterator[None]:
         os.environ.update(saved)
 
 
-def make_panel() -> Any:
-    """The panel notebook 07 shows, built in-process (keep in step with the notebook's call)."""
-    import ikteach
+PANEL_VARIABLE = "panel"
 
-    with bundled_environment():
-        setup = ikteach.course_setup()
-    return ikteach.ReachPanel(setup.sk, setup.pose, start=setup.start, end=setup.end, live=False)
+
+def notebook_panel(path: Path) -> Any:
+    """The notebook's ``panel`` in the state "Run All" leaves it in: every code cell of the notebook
+    executed here, in-process, in order (IPython magics and shell lines skipped, figures off-screen).
+
+    The notebook's later cells may drive the panel (``set_target``, method changes), so the panel a
+    browser shows after Run All is this one, not a freshly built one.
+    """
+    import contextlib
+    import io
+    import warnings
+
+    import matplotlib
+    import nbformat
+
+    matplotlib.use("Agg", force=True)
+    nb = nbformat.read(path, as_version=4)
+    ns: dict[str, Any] = {"__name__": "__main__"}
+    cwd = os.getcwd()
+    try:
+        os.chdir(path.parent)
+        with bundled_environment(), contextlib.redirect_stdout(io.StringIO()), warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            for k, cell in enumerate(nb.cells):
+                if cell.cell_type != "code":
+                    continue
+                src = "\n".join(line for line in cell.source.splitlines() if not line.lstrip().startswith(("%", "!")))
+                exec(compile(src, f"{path.name}[cell {k}]", "exec"), ns)  # noqa: S102 (the project's notebook)
+    finally:
+        os.chdir(cwd)
+        import matplotlib.pyplot as plt
+
+        plt.close("all")
+    assert PANEL_VARIABLE in ns, f"{path.name} defines no `{PANEL_VARIABLE}` (the ReachPanel the tests drive)"
+    return ns[PANEL_VARIABLE]
 
 
 def direct_solve(panel: Any, pose: Any) -> Any:
@@ -133,10 +165,10 @@ def direct_solve(panel: Any, pose: Any) -> Any:
                          tol=g["tol"], max_iter=g["max_iter"], lam=g["lam"], **panel.solve_kw)
 
 
-def slider_text(slider: Any) -> str:
-    """How ipywidgets shows ``slider.value`` (its ``readout_format``, a d3-format like ``.3f``)."""
-    fmt = slider.readout_format
-    return format(slider.value, fmt if fmt.startswith(".") else "." + fmt.lstrip("."))
+def slider_text(slider: Any, value: float | None = None) -> str:
+    """How ipywidgets shows ``value`` (default ``slider.value``): its ``readout_format``, a d3-format
+    such as ``.3f`` that Python's ``format`` reads the same way."""
+    return format(slider.value if value is None else value, slider.readout_format)
 
 
 def method_names() -> tuple[str, ...]:

@@ -32,14 +32,27 @@ def wait_for_panel(page: Any, timeout: float) -> None:
     page.locator(C.READOUT).first.wait_for(state="attached", timeout=timeout * 1000)
 
 
-def settle_like_the_page(page: Any, panel: Any) -> None:
-    """A browser may snap the initial slider values onto their grid, which solves once: mirror it."""
+def on_grid(slider: Any, value: float | None = None) -> float:
+    """Where a browser's slider puts ``value`` (default the slider's): the nearest step of its grid."""
+    v = slider.value if value is None else value
+    k = round((v - slider.min) / slider.step)
+    return float(min(max(slider.min + k * slider.step, slider.min), slider.max))
+
+
+def check_same_state(page: Any, panel: Any) -> None:
+    """Before any input, the page and the in-process panel show the same sliders and readout."""
     time.sleep(1.0)
-    shown = C.read_readout(page)
-    if shown:
-        panel.solve()
-        assert C.Readout.from_fields(shown).matches(C.Readout.from_result(panel.result)), (
-            f"before any input the page shows {shown}, the in-process panel {panel.result!r}")
+    for axis in "xyz":
+        slider = getattr(panel, axis)
+        shown = page.locator(C.TARGET_READOUT.format(axis=axis)).first.inner_text()
+        assert C.number(shown) == C.number(C.slider_text(slider, on_grid(slider))), (
+            f"the page's target {axis} shows {shown}, the in-process panel {C.slider_text(slider, on_grid(slider))}")
+    shown_readout = C.read_readout(page)
+    if panel.result is None:
+        assert not shown_readout, f"the page shows a solve {shown_readout}, the in-process panel none"
+    else:
+        assert C.Readout.from_fields(shown_readout).matches(C.Readout.from_result(panel.result)), (
+            f"before any input the page shows {shown_readout}, the in-process panel {panel.result!r}")
 
 
 def _changed(page: Any, before: dict[str, str]) -> dict[str, str] | None:
@@ -51,10 +64,6 @@ def check_target_slider(page: Any, panel: Any, axis: str = "x", timeout: float =
     """Press ArrowRight on the ``target {axis}`` slider; the readout and the figure must change to what
     the same panel computes in-process, and that must be what ``ikteach.solve`` computes."""
     slider = getattr(panel, axis)
-    shown = page.locator(C.TARGET_READOUT.format(axis=axis)).first.inner_text()
-    assert C.number(shown) == C.number(C.slider_text(slider)), (
-        f"the page's target {axis} starts at {shown}, the in-process panel at {C.slider_text(slider)}: "
-        "notebook 07 builds its panel differently from tests/browser/contract.make_panel")
     before = C.read_readout(page)
     fig_before = figure_pixels(page)
 
@@ -62,9 +71,9 @@ def check_target_slider(page: Any, panel: Any, axis: str = "x", timeout: float =
     handle.focus()
     handle.press("ArrowRight")
 
-    # in-process, through the same callback: one step to the right
+    # in-process, through the same callback: one step to the right of where the browser's slider sits
     pose_before = panel.pose
-    slider.value = slider.value + slider.step
+    slider.value = min(on_grid(slider) + slider.step, slider.max)
     expected = C.Readout.from_result(panel.result)
     direct = C.Readout.from_result(C.direct_solve(panel, pose_before))
     assert expected.matches(direct), f"the panel's solve {expected} differs from ikteach.solve {direct}"

@@ -2,21 +2,24 @@
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
 
 from . import contract as C
 from .conftest import Server
-from .reach import check_method_switch, check_target_slider, settle_like_the_page, wait_for_panel
+from .reach import check_method_switch, check_target_slider, check_same_state, wait_for_panel
 
 RUN_TIMEOUT_S = 300
 
 
 def test_app_slider_and_method_switch(app_server: Server, page: Any, shoot: Any) -> None:
-    panel = C.make_panel()
+    panel = C.notebook_panel(Path(app_server.info["notebook"]))
     page.goto(app_server.url, wait_until="commit", timeout=RUN_TIMEOUT_S * 1000)
+    # Voila streams the page while it runs the notebook: "load" comes once every cell has run.
+    page.wait_for_load_state("load", timeout=RUN_TIMEOUT_S * 1000)
     wait_for_panel(page, RUN_TIMEOUT_S)
-    assert page.locator("pre, code").filter(has_text="ReachPanel(").count() == 0, "the app shows code cells"
-    settle_like_the_page(page, panel)
+    assert page.locator(".jp-InputArea-editor, .cm-editor, .CodeMirror").count() == 0, "the app shows code cells"
+    check_same_state(page, panel)
     shoot(page, "app-start", full_page=True)
     check_target_slider(page, panel, "x")
     check_method_switch(page, panel)

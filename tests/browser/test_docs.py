@@ -117,8 +117,12 @@ def test_interactive_page_screenshot(docs_site: str, page: Any, shoot: Any) -> N
         pytest.skip(f"{C.INTERACTIVE_NOTEBOOK} does not exist yet")
     _open(page, f"{docs_site}{name}.html")
     assert page.log.errors() == []
-    text = page.locator("article").inner_text()
-    assert re.search(r"live in JupyterLab|JupyterLab", text), "the interactive page does not say where it is live"
+    page.wait_for_selector(C.WIDGET_ANY, timeout=15_000)
+    marks = page.eval_on_selector_all(
+        ".cell_output", "els => els.filter(e => e.querySelector('.jupyter-widgets'))"
+        ".map(e => getComputedStyle(e, '::before').content)")
+    assert marks and all("live in JupyterLab" in m for m in marks), (
+        f"saved widgets on the interactive page are not marked 'live in JupyterLab': {marks}")
     shoot(page, "docs-interactive")
 
 

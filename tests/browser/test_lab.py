@@ -9,7 +9,7 @@ from typing import Any
 
 from . import contract as C
 from .conftest import Server, interactive_notebook
-from .reach import check_target_slider, settle_like_the_page, wait_for_panel
+from .reach import check_target_slider, check_same_state, wait_for_panel
 
 OPEN_TIMEOUT_S = 120
 RUN_TIMEOUT_S = 300
@@ -36,16 +36,35 @@ def run_all(page: Any) -> None:
     page.locator(C.LAB_MENU_ITEM).filter(has_text=re.compile(r"^Run All Cells$")).first.click()
 
 
+def wait_until_run(page: Any, timeout: float) -> None:
+    """Every code cell has its execution count (no ``[*]`` or ``[ ]``) and the kernel is idle, for 1 s."""
+    idle = page.get_by_text(C.LAB_KERNEL_IDLE_TEXT)
+    deadline = time.monotonic() + timeout
+    calm_since = None
+    while True:
+        prompts = page.locator(f"{C.LAB_NOTEBOOK} .jp-CodeCell .jp-InputPrompt").all_inner_texts()
+        done = bool(prompts) and all(re.fullmatch(r"\[\d+\]:", p.strip()) for p in prompts)
+        if done and idle.first.is_visible():
+            calm_since = calm_since or time.monotonic()
+            if time.monotonic() - calm_since >= 1.0:
+                return
+        else:
+            calm_since = None
+        if time.monotonic() > deadline:
+            raise AssertionError(f"Run All did not finish in {timeout:g} s (prompts {prompts})")
+        time.sleep(0.25)
+
+
 def test_lab_slider_moves_the_skeleton(lab: Server, page: Any, shoot: Any) -> None:
     nb = interactive_notebook()
-    panel = C.make_panel()
+    panel = C.notebook_panel(nb)
     open_notebook(page, lab, nb.name)
     run_all(page)
     wait_for_panel(page, RUN_TIMEOUT_S)
-    page.get_by_text(C.LAB_KERNEL_IDLE_TEXT).first.wait_for(state="visible", timeout=RUN_TIMEOUT_S * 1000)
+    wait_until_run(page, RUN_TIMEOUT_S)
     errors = page.locator(".jp-OutputArea-output[data-mime-type='application/vnd.jupyter.error']")
     assert errors.count() == 0, f"cells failed: {errors.first.inner_text()[:2000]}"
-    settle_like_the_page(page, panel)
+    check_same_state(page, panel)
     after = check_target_slider(page, panel, "x")
     page.locator(C.PANEL).first.scroll_into_view_if_needed()
     shoot(page, "lab-interactive", full_page=False)
