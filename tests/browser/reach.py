@@ -39,9 +39,16 @@ def on_grid(slider: Any, value: float | None = None) -> float:
     return float(min(max(slider.min + k * slider.step, slider.min), slider.max))
 
 
+def show_panel(page: Any) -> None:
+    """Scroll the panel into view (JupyterLab does not render cells that are out of view)."""
+    page.locator(C.PANEL).first.scroll_into_view_if_needed()
+    page.wait_for_timeout(500)
+
+
 def check_same_state(page: Any, panel: Any) -> None:
     """Before any input, the page and the in-process panel show the same sliders and readout."""
-    time.sleep(1.0)
+    time.sleep(0.5)
+    show_panel(page)
     for axis in "xyz":
         slider = getattr(panel, axis)
         shown = page.locator(C.TARGET_READOUT.format(axis=axis)).first.inner_text()
@@ -64,6 +71,7 @@ def check_target_slider(page: Any, panel: Any, axis: str = "x", timeout: float =
     """Press ArrowRight on the ``target {axis}`` slider; the readout and the figure must change to what
     the same panel computes in-process, and that must be what ``ikteach.solve`` computes."""
     slider = getattr(panel, axis)
+    show_panel(page)
     before = C.read_readout(page)
     fig_before = figure_pixels(page)
 

@@ -37,13 +37,15 @@ def run_all(page: Any) -> None:
 
 
 def wait_until_run(page: Any, timeout: float) -> None:
-    """Every code cell has its execution count (no ``[*]`` or ``[ ]``) and the kernel is idle, for 1 s."""
+    """No code cell is queued or unrun (``[*]``, ``[ ]``), the last one has run, the kernel is idle: for 1 s."""
     idle = page.get_by_text(C.LAB_KERNEL_IDLE_TEXT)
     deadline = time.monotonic() + timeout
     calm_since = None
     while True:
         prompts = page.locator(f"{C.LAB_NOTEBOOK} .jp-CodeCell .jp-InputPrompt").all_inner_texts()
-        done = bool(prompts) and all(re.fullmatch(r"\[\d+\]:", p.strip()) for p in prompts)
+        # (cells scrolled out of view may show an empty prompt: JupyterLab renders them lazily)
+        done = (bool(prompts) and bool(re.fullmatch(r"\[\d+\]:", prompts[-1].strip()))
+                and all(p.strip() == "" or re.fullmatch(r"\[\d+\]:", p.strip()) for p in prompts))
         if done and idle.first.is_visible():
             calm_since = calm_since or time.monotonic()
             if time.monotonic() - calm_since >= 1.0:
