@@ -7,6 +7,9 @@ Each iteration (Buss 2004, §4)::
     Δθ ← step · Δθ                     (then scaled so max |Δθ_k| ≤ clamp_angle, radians)
     θ  ← clip(θ + Δθ, lower, upper)    (joint limits from the ASF, when limits=True)
 
+or, with ``line_search=True``, ``θ ← clip(θ + s Δθ)`` with the step ``s ≤ step`` that a
+backtracking (Armijo) line search accepts (every iteration lowers ``|e|``).
+
 It stops when ``|e| < tol`` (converged), when nothing moves any more (stalled; ``limits`` when
 the joint limits hold it; ``unreachable`` when the target lies beyond the chain's reach), when
 the solver's formula does not exist (``singular``) or returns non-finite numbers (``numerical``),
@@ -20,6 +23,7 @@ import math
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from operator import mul
 from typing import Any
 
 import numpy as np
@@ -27,8 +31,9 @@ from numpy.typing import ArrayLike, NDArray
 
 from .chain import Chain
 from .jacobian import ChainKinematics
+from .linesearch import backtracking
 from .skeleton import Pose, Skeleton
-from .solvers import SOLVERS, SingularJacobianError
+from .solvers import DAMPING, SOLVERS, SingularJacobianError, damped_step3
 
 Array = NDArray[np.float64]
 
@@ -48,12 +53,14 @@ REASONS = {
 class IKHistory:
     """Per-iteration record: ``error[k]`` is ``|e|`` before iteration ``k`` (``iterations + 1``
     values), ``dtheta_norm[k]`` is ``|step · Δθ|`` of iteration ``k``; ``poses`` ``(iterations + 1,
-    sk.n_dof)`` when ``record_poses=True``, else ``None``."""
+    sk.n_dof)`` when ``record_poses=True``, else ``None``; ``step[k]`` the step ``s`` that the line
+    search accepted in iteration ``k`` (``θ ← θ + s Δθ``) with ``line_search=True``, else ``None``."""
 
     error: Array
     dtheta_norm: Array
     poses: Array | None = None
     effector: Array | None = None  # (iterations + 1, n_eff, 3) when record_poses
+    step: Array | None = None      # (iterations,) accepted steps when line_search
 
 
 @dataclass(frozen=True)
@@ -129,7 +136,7 @@ def _ccd_sweep(kin: ChainKinematics, q: Array, target: Array, lo: Array, hi: Arr
     drives = kin._prog.drives_of
     for c in reversed(range(kin.n_dof)):
         xs, axes, taxes, P = kin.frames(q)
-        hit = [(s, a) for cc, s, a in axes if cc == c]
+        hit = [(s, a) for cc, s, a, _ in axes if cc == c]
         if hit:
             s, a_t = hit[0]
             a = np.array(a_t)
@@ -156,9 +163,62 @@ def _ccd_sweep(kin: ChainKinematics, q: Array, target: Array, lo: Array, hi: Arr
     return q
 
 
-def _norm(v: Array) -> float:
-    """``|v|`` of a 1-D array (``math.sqrt(v·v)``: cheaper than ``numpy.linalg.norm`` for small ``v``)."""
-    return math.sqrt(float(v @ v))
+def _rule_of(method: str | Callable[..., Array]) -> tuple[Callable[..., Array] | None, str]:
+    """The Δθ rule and its name for ``method=`` (``None`` for CCD)."""
+    if isinstance(method, str):
+        if method != "ccd" and method not in SOLVERS:
+            raise ValueError(f"unknown method {method!r}; choose one of {', '.join([*SOLVERS, 'ccd'])}")
+        return SOLVERS.get(method), method
+    if callable(method):
+        return method, getattr(method, "__name__", "custom")
+    raise ValueError(f"method must be a name or a function, got {method!r}")
+
+
+def _delta_theta(rule: Callable[..., Array], damping: Callable[..., float] | None, J: Any, e: list[float],
+                 q: list[float], params: dict[str, Any], secondary: Callable[[Array], Array] | None) -> list[float]:
+    """``Δθ = rule(J, e, **params)`` as a list of floats.
+
+    For the damped rules ``Δθ = Jᵀ (J Jᵀ + d I)⁻¹ e`` of one effector (``damping`` gives ``d``)
+    the 3×3 solve runs on floats (:func:`ikteach.solvers.damped_step3`); every other rule gets
+    NumPy arrays ``J`` ``(m, n)`` and ``e`` ``(m,)``, and ``phi = secondary(θ_chain)`` when given.
+    """
+    if damping is not None:
+        dq = damped_step3(J, e, damping(e[0] * e[0] + e[1] * e[1] + e[2] * e[2], **params))
+        if dq is not None:
+            return dq
+    kw = params if secondary is None else {**params, "phi": np.asarray(secondary(np.array(q)), dtype=float)}
+    out = np.asarray(rule(np.asarray(J, dtype=float), np.array(e), **kw), dtype=float)
+    if out.shape != (len(q),):
+        raise ValueError(f"the solver returned Δθ of shape {out.shape}; expected {(len(q),)}")
+    return out.tolist()  # type: ignore[no-any-return]
+
+
+def _clip(q: list[float], lo: list[float], hi: list[float]) -> list[float]:
+    """``clip(q, lower, upper)`` on floats (the ASF limits; ``±inf`` where a DOF has none)."""
+    return [min(max(v, a), b) for v, a, b in zip(q, lo, hi, strict=True)]
+
+
+def _at_limit(q: list[float], lo: list[float], hi: list[float]) -> bool:
+    return any(v <= a + 1e-12 or v >= b - 1e-12 for v, a, b in zip(q, lo, hi, strict=True))
+
+
+def _error_after(kin: ChainKinematics, t: list[float], q: list[float], dq: list[float], s: float,
+                 lo: list[float] | None, hi: list[float] | None) -> tuple[list[float], float]:
+    """The pose ``clip(θ + s Δθ)`` (no clip when ``lo`` is ``None``) and its error ``|t − x|``."""
+    q_new = [a + s * b for a, b in zip(q, dq, strict=True)]
+    if lo is not None and hi is not None:
+        q_new = _clip(q_new, lo, hi)
+    x, _ = kin.point_rows(q_new, jac=False)
+    return q_new, math.hypot(*[a - b for a, b in zip(t, x, strict=True)])
+
+
+def _stuck(beyond: bool, at_limit: bool, err: float, err0: float) -> str:
+    """Why a solve that stopped moving (or improving) ended where it did."""
+    if beyond:
+        return "unreachable"
+    if at_limit:
+        return "limits"
+    return "diverged" if err > err0 else "stalled"
 
 
 def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain: Chain | None = None, *,
@@ -169,7 +229,8 @@ def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain:
           secondary: Callable[[Array], Array] | None = None,
           jacobian: Callable[[Skeleton, Array, Chain], Array] | None = None,
           stall_tol: float = 1e-12, patience: int | None = 20, window: int = 10,
-          progress_tol: float = 1e-4, **params: Any) -> IKResult:
+          progress_tol: float = 1e-4, line_search: bool | str = False, armijo: float = 1e-4,
+          shrink: float = 0.5, min_step: float = 1e-8, **params: Any) -> IKResult:
     """Solve IK: move the chain's DOF so that its end point(s) reach ``target``.
 
     Each iteration takes the error :math:`e = t − e(θ)`, asks the rule for :math:`Δθ(J, e)` and
@@ -198,6 +259,14 @@ def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain:
         ``progress_tol · |e|`` over the last ``window`` iterations, or is within ``tol`` of the
         lower bound ``|t − p_0| − reach`` (the chain stretched out, pointing at the target). With
         ``limits=True``, the same test with a DOF at its limit stops as ``limits``.
+    line_search : ``True`` or ``"backtracking"``: choose each iteration's step by a backtracking
+        (Armijo) line search instead of taking ``step`` as it is (Nocedal & Wright 2006, Alg. 3.1;
+        :func:`ikteach.linesearch.backtracking`). From ``s = step`` (shortened so that
+        ``max |s Δθ_k| ≤ clamp_angle``) it tries ``s, shrink·s, shrink²·s, …`` and accepts the
+        first with ``|e(θ + s Δθ)| ≤ |e| + armijo · s · g``, ``g = −eᵀ J Δθ / |e|`` (the slope
+        of ``|e|`` along Δθ), so every iteration lowers the error. No step ``≥ min_step`` that
+        does, or ``g ≥ 0`` (Δθ not a descent direction), ends the solve (``stalled``, or
+        ``unreachable``/``limits``). The accepted steps are in ``history.step``.
     **params : passed to the rule (``tol`` is reserved for the driver; use ``pinv_tol=``).
 
     Returns
@@ -209,16 +278,7 @@ def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain:
     t0 = time.perf_counter()
     ch = resolve_chain(sk, chain, start, end)
     theta = _as_pose(sk, pose)
-    if isinstance(method, str):
-        if method != "ccd" and method not in SOLVERS:
-            raise ValueError(f"unknown method {method!r}; choose one of {', '.join([*SOLVERS, 'ccd'])}")
-        rule = SOLVERS.get(method)
-        mname = method
-    elif callable(method):
-        rule = method
-        mname = getattr(method, "__name__", "custom")
-    else:
-        raise ValueError(f"method must be a name or a function, got {method!r}")
+    rule, mname = _rule_of(method)
     for name, v in (("step", step), ("tol", tol)):
         if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
             raise ValueError(f"{name} must be a positive finite number, got {v!r}")
@@ -230,34 +290,48 @@ def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain:
         params["lam"] = lam
     if "pinv_tol" in params:
         params["tol"] = params.pop("pinv_tol")
+    if line_search not in (False, None, True, "backtracking"):
+        raise ValueError(f"line_search must be False, True or 'backtracking', got {line_search!r}")
+    search = bool(line_search)
+    if search:
+        if rule is None:
+            raise ValueError("line_search needs a Jacobian method (Δθ along which to search), not 'ccd'")
+        if not (0.0 < shrink < 1.0 and 0.0 < armijo < 1.0 and min_step > 0):
+            raise ValueError(f"need 0 < shrink < 1, 0 < armijo < 1, min_step > 0; got {shrink!r}, {armijo!r}, "
+                             f"{min_step!r}")
+        mname = f"{mname} + backtracking"
 
-    kin = ChainKinematics(ch, theta)
-    q = theta[ch.dof].copy()
-    lo, hi = ch.lower, ch.upper
-    if limits:
-        q = np.clip(q, lo, hi)
-    use_rule = not (mname == "ccd" and rule is None)
-    own_jac = jacobian is not None
-    x, J = kin.point_jacobian(q, jac=use_rule and not own_jac)
+    # everything below works on Python floats: q (chain DOF), x and e (3·n_eff), J (rows)
+    kin = ChainKinematics.for_pose(ch, theta)
+    n_eff = ch.n_effectors
+    lo, hi = (ch.lower.tolist(), ch.upper.tolist()) if limits else (None, None)
+    q = theta[ch.dof].tolist()
+    if lo is not None and hi is not None:
+        q = _clip(q, lo, hi)
+    analytic = rule is not None and jacobian is None
+    x, J = kin.point_rows(q, jac=analytic)
     n_end = len(ch.ends)
     tgt_in = target if isinstance(target, np.ndarray) else _as_array(target)
-    if ch.pinned and np.shape(tgt_in) in ((3,), (n_end, 3)) and np.shape(tgt_in) != (ch.n_effectors, 3):
-        t = np.concatenate([check_target(tgt_in, n_end), x[n_end:]], axis=0)
+    if ch.pinned and np.shape(tgt_in) in ((3,), (n_end, 3)) and np.shape(tgt_in) != (n_eff, 3):
+        t = np.concatenate([check_target(tgt_in, n_end), np.reshape(x, (n_eff, 3))[n_end:]], axis=0)
     else:
-        t = check_target(tgt_in, ch.n_effectors)
+        t = check_target(tgt_in, n_eff)
+    tl = t.reshape(-1).tolist()
+    damping = next((d for r, d in DAMPING.items() if r is rule), None) if n_eff == 1 and analytic else None
 
     # reachability: distance from the first pivot against the chain's reach (no root translation)
     gap = -math.inf  # lower bound of |e| for a target beyond reach
     if not ch.root_translation:
-        gap = _norm(t[0] - kin.pivot(ch.first_pivot)) - ch.reach
+        gap = math.dist(tl[:3], kin.pivot(ch.first_pivot).tolist()) - ch.reach
     beyond = gap > ch.reach * 1e-9
 
-    e = (t - x).reshape(-1)
-    err = _norm(e)
+    e = [a - b for a, b in zip(tl, x, strict=True)]
+    err = math.hypot(*e)
     errs = [err]
     dnorms: list[float] = []
+    steps: list[float] = []
     poses = [kin.full_theta(q)] if record_poses else None
-    effs = [x.copy()] if record_poses else None
+    effs = [np.reshape(x, (n_eff, 3))] if record_poses else None
     best_q, best_err = q, err
     reason = "max_iter"
     message = ""
@@ -270,53 +344,65 @@ def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain:
         if it >= max_iter:
             reason = "unreachable" if beyond else "max_iter"
             break
-        if not use_rule:
-            q_new = _ccd_sweep(kin, q, t, lo, hi, limits)
+        if rule is None:
+            q_new = _ccd_sweep(kin, np.array(q), t, ch.lower, ch.upper, limits).tolist()
+            moved = math.dist(q_new, q)
         else:
-            if own_jac:
-                J = np.asarray(jacobian(sk, kin.full_theta(q), ch), dtype=float)  # type: ignore[misc]
-            if clamp_error is not None and err > clamp_error:
-                e = e * (clamp_error / err)
-            kw = dict(params)
-            if secondary is not None:
-                kw["phi"] = np.asarray(secondary(q), dtype=float)
+            if jacobian is not None:
+                J = np.asarray(jacobian(sk, kin.full_theta(q), ch), dtype=float)
+            e_rule = e if clamp_error is None or err <= clamp_error else [v * (clamp_error / err) for v in e]
             try:
-                dq = np.asarray(rule(J, e, **kw), dtype=float)  # type: ignore[misc]
+                dq = _delta_theta(rule, damping, J, e_rule, q, params, secondary)
             except (SingularJacobianError, np.linalg.LinAlgError) as exc:
                 reason, message = "singular", str(exc)
                 break
-            if dq.shape != q.shape:
-                raise ValueError(f"the solver returned Δθ of shape {dq.shape}; expected {q.shape}")
-            dd = float(dq @ dq)
-            if not math.isfinite(dd):
+            if not math.isfinite(math.hypot(*dq)):
                 reason, message = "numerical", "the solver returned NaN or inf"
                 break
-            if step != 1.0:
-                dq = step * dq
-                dd *= step * step
+            s = step                                   # θ ← θ + s Δθ, with max |s Δθ_k| ≤ clamp_angle
             if clamp_angle is not None:
-                mx = float(np.max(np.abs(dq)))
+                mx = s * max(map(abs, dq))
                 if mx > clamp_angle:
-                    dq = dq * (clamp_angle / mx)
-                    dd = float(dq @ dq)
-            q_new = q + dq
-            if limits:
-                q_new = np.clip(q_new, lo, hi)
-                dd = -1.0
-        moved = math.sqrt(dd) if use_rule and dd >= 0 else _norm(q_new - q)
+                    s *= clamp_angle / mx
+            if search:  # backtracking from s: the first of s, shrink·s, … that lowers |e| enough
+                Jdq = [sum(map(mul, row, dq)) for row in J]   # how x moves along Δθ
+                slope = -sum(map(mul, e, Jdq)) / err          # g = d|e(θ + s Δθ)|/ds at s = 0
+                failed = ""
+                if not slope < 0:
+                    failed = "Δθ is not a descent direction for |e| (slope ≥ 0)"
+                else:
+                    ls = backtracking(lambda s_: _error_after(kin, tl, q, dq, s_, lo, hi)[1],  # noqa: B023
+                                      err, slope, s, shrink=shrink, c=armijo, min_step=min_step)
+                    if not ls.accepted:
+                        failed = f"no step ≥ {min_step:g} decreases the error enough (Armijo condition)"
+                    s = ls.s
+                if failed:
+                    reason = _stuck(beyond, limits and _at_limit(q, lo, hi), err, errs[0])  # type: ignore[arg-type]
+                    message = failed if reason == "stalled" else ""
+                    break
+                steps.append(s)
+            if s == 1.0:
+                q_new = [a + b for a, b in zip(q, dq, strict=True)]
+            else:
+                q_new = [a + s * b for a, b in zip(q, dq, strict=True)]
+            if lo is not None and hi is not None:
+                q_new = _clip(q_new, lo, hi)
+                moved = math.dist(q_new, q)
+            else:
+                moved = abs(s) * math.hypot(*dq)
         dnorms.append(moved)
         q = q_new
         it += 1
-        x, J = kin.point_jacobian(q, jac=use_rule and not own_jac)
-        e = (t - x).reshape(-1)
-        err = _norm(e)
+        x, J = kin.point_rows(q, jac=analytic)
+        e = [a - b for a, b in zip(tl, x, strict=True)]
+        err = math.hypot(*e)
         if not math.isfinite(err):
             reason, message = "numerical", "the pose became non-finite"
             break
         errs.append(err)
-        if record_poses:
-            poses.append(kin.full_theta(q))  # type: ignore[union-attr]
-            effs.append(x.copy())  # type: ignore[union-attr]
+        if poses is not None and effs is not None:
+            poses.append(kin.full_theta(q))
+            effs.append(np.reshape(x, (n_eff, 3)))
         if err < best_err * (1 - 1e-9) - 1e-15:
             best_err, best_q = err, q
             since_best = 0
@@ -324,32 +410,23 @@ def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain:
             since_best += 1
         if err < tol:
             continue
-        if beyond and (err - gap < tol or (it >= window and errs[-1 - window] - err <= progress_tol * err)):
+        slow = it >= window and errs[-1 - window] - err <= progress_tol * err
+        if beyond and (err - gap < tol or slow):
             reason = "unreachable"
             break
-        if limits and it >= window and errs[-1 - window] - err <= progress_tol * err \
-                and bool(np.any((q <= lo + 1e-12) | (q >= hi - 1e-12))):
+        if slow and limits and _at_limit(q, lo, hi):  # type: ignore[arg-type]
             reason = "limits"
             break
-        still = moved <= stall_tol * 1e6 and moved <= stall_tol * (1 + _norm(q))
+        still = moved <= stall_tol * 1e6 and moved <= stall_tol * (1 + math.hypot(*q))
         if still or (patience is not None and since_best >= patience):
-            at_limit = limits and bool(np.any((q <= lo + 1e-12) | (q >= hi - 1e-12)))
-            if beyond:
-                reason = "unreachable"
-            elif at_limit:
-                reason = "limits"
-            elif err > errs[0]:
-                reason = "diverged"
-            else:
-                reason = "stalled"
+            reason = _stuck(beyond, limits and _at_limit(q, lo, hi), err, errs[0])  # type: ignore[arg-type]
             break
     if reason == "converged":
         best_q, best_err = q, err
-    final = kin.full_theta(best_q)
     hist = IKHistory(np.array(errs), np.array(dnorms), None if poses is None else np.array(poses),
-                     None if effs is None else np.array(effs))
-    return IKResult(Pose(sk, final), reason == "converged", reason, it, float(best_err), hist, t, ch, mname,
-                    time.perf_counter() - t0, message or REASONS[reason])
+                     None if effs is None else np.array(effs), np.array(steps) if search else None)
+    return IKResult(Pose(sk, kin.full_theta(best_q)), reason == "converged", reason, it, float(best_err), hist, t,
+                    ch, mname, time.perf_counter() - t0, message or REASONS[reason])
 
 
 def _as_array(target: ArrayLike) -> Any:

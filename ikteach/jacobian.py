@@ -48,9 +48,9 @@ class ChainKinematics:
 
     * :meth:`evaluate` gives effector points ``x`` ``(…, n_eff, 3)`` and ``J`` ``(…, 3·n_eff, n_dof)``
       for any batch of ``q`` ``(…, n_dof)`` (array code, one pass over the bones);
-    * :meth:`point_jacobian` does the same for one ``q`` in plain float arithmetic, the fast path
-      of :func:`ikteach.solve` (for chains of a few bones, NumPy's per-call overhead of about a
-      microsecond costs more than the 3×3 arithmetic itself).
+    * :meth:`point_rows` / :meth:`point_jacobian` do the same for one ``q`` in plain float
+      arithmetic, the fast path of :func:`ikteach.solve` (for chains of a few bones, NumPy's
+      per-call overhead of about a microsecond costs more than the 3×3 arithmetic itself).
 
     Only the bones between the root and the effectors are visited, and bones above the first
     chain DOF (whose pose cannot change) are computed once, here.
@@ -87,6 +87,21 @@ class ChainKinematics:
         _run([prog.ops[s] for s in prog.constant], self._fixed, W, P, None, self._th, None, None)
         self._W0, self._P0 = W, P
         self._moving_ops = [prog.ops[s] for s in prog.moving]
+        self._pivots: dict[str, NDArray[np.float64]] = {}
+
+    @classmethod
+    def for_pose(cls, chain: Chain, theta: NDArray[np.float64]) -> ChainKinematics:
+        """``ChainKinematics(chain, theta)``, reused from the last call on this chain while the DOF
+        *outside* the chain keep their values (the only part of ``theta`` the constant frames
+        depend on; the chain's own DOF are always passed as ``q``). Saves a few microseconds per
+        :func:`ikteach.solve` when the same chain is solved again and again."""
+        key = theta[_program(chain).outside].tobytes()
+        cached = getattr(chain, "_kin_cache", None)
+        if cached is not None and cached[0] == key:
+            return cached[1]
+        kin = cls(chain, theta)
+        chain._kin_cache = (key, kin)  # type: ignore[attr-defined]
+        return kin
 
     def full_theta(self, q: ArrayLike) -> NDArray[np.float64]:
         """``theta`` with the chain DOF replaced by ``q`` (``(…, sk.n_dof)``)."""
@@ -100,14 +115,15 @@ class ChainKinematics:
 
     # -- one pose, plain floats ---------------------------------------------------------------
     def frames(self, q: ArrayLike, jac: bool = True) -> tuple[list, list, list, dict]:
-        """Floats for one ``q``: effector points ``xs``, rotation ``axes`` ``[(column, step, a)]``,
-        translation axes ``[(column, step, a)]`` and the pivots ``P`` (``{step: start}``).
+        """Floats for one ``q``: effector points ``xs``, rotation ``axes`` ``[(column, step, a, p)]``
+        (``p``: the pivot of the DOF's bone), translation axes ``[(column, step, a)]`` and the
+        pivots ``P`` (``{step: start}``).
 
         ``W = W_p C R(o_0) R(o_1) R(o_2) C⁻¹``: multiplying by an elementary rotation about axis
         ``k`` mixes only the two other columns, and each axis ``a`` is read off as a column on the
         way (DESIGN.md §2).
         """
-        qs = q.tolist() if isinstance(q, np.ndarray) else [float(v) for v in q]  # type: ignore[union-attr]
+        qs = q.tolist() if isinstance(q, np.ndarray) else list(q)  # type: ignore[call-overload]
         W = list(self._W0)
         P = list(self._P0)
         axes: list | None = [] if jac else None
@@ -121,25 +137,38 @@ class ChainKinematics:
                        p2 + a2 * v0 + b2 * v1 + c2 * v2))
         return xs, axes or [], taxes or [], P
 
-    def point_jacobian(self, q: ArrayLike, jac: bool = True
-                       ) -> tuple[NDArray[np.float64], NDArray[np.float64] | None]:
-        """``x`` ``(n_eff, 3)`` and ``J`` ``(3·n_eff, n_dof)`` (or ``None``) for one ``q`` ``(n_dof,)``.
+    def point_rows(self, q: ArrayLike, jac: bool = True) -> tuple[list[float], list[list[float]] | None]:
+        """The fast path of :func:`ikteach.solve`: for one ``q``, on Python floats,
 
-        The same numbers as :meth:`evaluate`, on floats (:meth:`frames`), with
-        ``∂x_l/∂θ_k = a_k × (x_l − p_i)`` for the bones that drive effector ``l``.
+        * ``x``: the effector points, flattened to ``3·n_eff`` floats ``(x_0, y_0, z_0, x_1, …)``;
+        * ``J``: the ``3·n_eff`` rows of the Jacobian (lists of ``n_dof`` floats), or ``None``,
+
+        with column ``k`` of effector ``l`` equal to ``a_k × (x_l − p_i)`` for a rotation DOF of a
+        bone ``i`` that drives ``l`` (zero otherwise) and ``W_p e_k`` for a translation DOF.
+        One pass over the bones (:meth:`frames`) gives every axis ``a_k`` and pivot ``p_i``; one
+        pass over the DOF writes the columns.
         """
-        xs, axes, taxes, P = self.frames(q, jac)
-        x = np.array(xs)
+        xs, axes, taxes, _ = self.frames(q, jac)
+        if len(xs) == 1 and not taxes:  # the common case, one effector and rotations only
+            (x0, x1, x2), = xs
+            if not jac:
+                return [x0, x1, x2], None
+            J0, J1, J2 = [0.0] * self.n_dof, [0.0] * self.n_dof, [0.0] * self.n_dof
+            for col, _, (u0, u1, u2), (p0, p1, p2) in axes:
+                r0, r1, r2 = x0 - p0, x1 - p1, x2 - p2     # lever arm x − p_i
+                J0[col] = u1 * r2 - u2 * r1                # a × r
+                J1[col] = u2 * r0 - u0 * r2
+                J2[col] = u0 * r1 - u1 * r0
+            return [x0, x1, x2], [J0, J1, J2]
+        x = [v for point in xs for v in point]
         if not jac:
             return x, None
         rows = [[0.0] * self.n_dof for _ in range(3 * self.n_eff)]
         drives = self._prog.drives_of
-        one = self.n_eff == 1  # then every visited bone is an ancestor of the effector
         for l, (x0, x1, x2) in enumerate(xs):
             J0, J1, J2 = rows[3 * l], rows[3 * l + 1], rows[3 * l + 2]
-            for col, s, (u0, u1, u2) in axes:
-                if one or l in drives[s]:
-                    p0, p1, p2 = P[s]
+            for col, s, (u0, u1, u2), (p0, p1, p2) in axes:
+                if l in drives[s]:
                     r0, r1, r2 = x0 - p0, x1 - p1, x2 - p2
                     J0[col] = u1 * r2 - u2 * r1
                     J1[col] = u2 * r0 - u0 * r2
@@ -147,10 +176,25 @@ class ChainKinematics:
             for col, s, (u0, u1, u2) in taxes:
                 if l in drives[s]:
                     J0[col], J1[col], J2[col] = u0, u1, u2
-        return x, np.array(rows)
+        return x, rows
+
+    def point_jacobian(self, q: ArrayLike, jac: bool = True
+                       ) -> tuple[NDArray[np.float64], NDArray[np.float64] | None]:
+        """``x`` ``(n_eff, 3)`` and ``J`` ``(3·n_eff, n_dof)`` (or ``None``) for one ``q`` ``(n_dof,)``.
+
+        The same numbers as :meth:`evaluate`, computed on floats by :meth:`point_rows`.
+        """
+        x, rows = self.point_rows(q, jac)
+        return np.array(x).reshape(self.n_eff, 3), None if rows is None else np.array(rows)
 
     def pivot(self, bone: str) -> NDArray[np.float64]:
         """World position of ``bone``'s pivot (its start) at the base pose (chain DOF as in ``theta``)."""
+        p = self._pivots.get(bone)
+        if p is None:
+            p = self._pivots[bone] = self._pivot(bone)
+        return p.copy()
+
+    def _pivot(self, bone: str) -> NDArray[np.float64]:
         s = self.step_of[self.chain.skeleton.index(bone)]
         if self._P0[s] is not None:
             return np.array(self._P0[s])
@@ -189,9 +233,8 @@ class ChainKinematics:
         drives = self._prog.drives_of
         for l in range(self.n_eff):
             x0, x1, x2 = x[:, l, 0], x[:, l, 1], x[:, l, 2]
-            for col, s, (u0, u1, u2) in axes:  # type: ignore[union-attr]
+            for col, s, (u0, u1, u2), (p0, p1, p2) in axes:  # type: ignore[union-attr]
                 if l in drives[s]:
-                    p0, p1, p2 = P[s]
                     r0, r1, r2 = x0 - p0, x1 - p1, x2 - p2
                     J[:, 3 * l, col] = u1 * r2 - u2 * r1
                     J[:, 3 * l + 1, col] = u2 * r0 - u0 * r2
@@ -279,13 +322,13 @@ _ZERO = (0.0, 0.0, 0.0)
 
 
 def _mm9(A: tuple, B: tuple) -> tuple:
-    """``A @ B`` for matrices stored as 9 floats column after column."""
+    """``A @ B`` for matrices stored as 9 floats column after column (column ``j`` of the
+    product is ``A`` times column ``j`` of ``B``)."""
     a0, a1, a2, b0, b1, b2, c0, c1, c2 = A
-    out: list[float] = []
-    for k in (0, 3, 6):
-        x, y, z = B[k], B[k + 1], B[k + 2]
-        out += (a0 * x + b0 * y + c0 * z, a1 * x + b1 * y + c1 * z, a2 * x + b2 * y + c2 * z)
-    return tuple(out)
+    x0, y0, z0, x1, y1, z1, x2, y2, z2 = B
+    return (a0 * x0 + b0 * y0 + c0 * z0, a1 * x0 + b1 * y0 + c1 * z0, a2 * x0 + b2 * y0 + c2 * z0,
+            a0 * x1 + b0 * y1 + c0 * z1, a1 * x1 + b1 * y1 + c1 * z1, a2 * x1 + b2 * y1 + c2 * z1,
+            a0 * x2 + b0 * y2 + c0 * z2, a1 * x2 + b1 * y2 + c1 * z2, a2 * x2 + b2 * y2 + c2 * z2)
 
 
 def _run(ops: list, fixed: dict, W: list, P: list, q: list | None, th: list,
@@ -294,7 +337,8 @@ def _run(ops: list, fixed: dict, W: list, P: list, q: list | None, th: list,
 
     ``start = start_p + W_p (t + τ)``; ``W = W_p C R(o_0) … C⁻¹``, where ``G R_x`` changes only
     the columns ``g_y ← c g_y + s g_z``, ``g_z ← c g_z − s g_y`` (and cyclically for ``R_y``,
-    ``R_z``); the axis of a DOF is the column ``g_k`` just before its own rotation.
+    ``R_z``); the axis of a DOF is the column ``g_k`` just before its own rotation, recorded in
+    ``axes`` as ``(column, step, a, p)`` with the bone's pivot ``p`` (``taxes``: ``(column, step, a)``).
     ``W`` is stored as 9 floats column after column: ``(a0, a1, a2)`` is column x, ``b`` y, ``c`` z;
     index ``-1`` of ``W``/``P`` holds the identity and the origin (the root's parent).
     With ``q`` a list of arrays (one per DOF) and ``cos, sin = np.cos, np.sin`` the same lines
@@ -315,8 +359,8 @@ def _run(ops: list, fixed: dict, W: list, P: list, q: list | None, th: list,
                 else:
                     t[ax] += th[k]
             t0, t1, t2 = t
-        P[s] = (p0 + a0 * t0 + b0 * t1 + c0 * t2, p1 + a1 * t0 + b1 * t1 + c1 * t2,
-                p2 + a2 * t0 + b2 * t1 + c2 * t2)
+        P[s] = pivot = (p0 + a0 * t0 + b0 * t1 + c0 * t2, p1 + a1 * t0 + b1 * t1 + c1 * t2,
+                        p2 + a2 * t0 + b2 * t1 + c2 * t2)
         Lf = fixed.get(s)
         if Lf is not None:
             W[s] = _mm9(Wp, Lf)
@@ -327,7 +371,8 @@ def _run(ops: list, fixed: dict, W: list, P: list, q: list | None, th: list,
             if c >= 0 and q is not None:
                 ang = q[c]
                 if axes is not None:
-                    axes.append((c, s, (a0, a1, a2) if ax == 0 else (b0, b1, b2) if ax == 1 else (c0, c1, c2)))
+                    axes.append((c, s, (a0, a1, a2) if ax == 0 else (b0, b1, b2) if ax == 1 else (c0, c1, c2),
+                                 pivot))
             else:
                 ang = th[k]
             cs, sn = cos(ang), sin(ang)
@@ -356,6 +401,7 @@ class _Program:
     drives_of: list[set[int]]  # per step, the effectors it moves
     eff_v: list[tuple]        # per effector (step, v0, v1, v2)
     step_of: dict[int, int]   # bone index -> step
+    outside: NDArray[np.intp]  # indices of theta that are not chain DOF
 
 
 def _program(chain: Chain) -> _Program:
@@ -402,7 +448,8 @@ def _program(chain: Chain) -> _Program:
     eff_steps = [pos[i] for i in eff]
     eff_v = [(s, *(float(v) for v in sk.vector[steps[s].bone])) for s in eff_steps]
     prog = _Program(steps, eff_steps, fixed_rot, static, constant, moving, ops,
-                    [{l for l, v in enumerate(st.drives) if v} for st in steps], eff_v, pos)
+                    [{l for l, v in enumerate(st.drives) if v} for st in steps], eff_v, pos,
+                    np.setdiff1d(np.arange(sk.n_dof), chain.dof).astype(np.intp))
     chain._kin_program = prog  # type: ignore[attr-defined]
     return prog
 

@@ -9,7 +9,8 @@ halves it until the error has dropped enough (the Armijo condition)::
 
     |e(θ + s Δθ)| ≤ |e(θ)| + c · s · g,    g = −eᵀ (J Δθ) / |e|   (the slope of |e| along Δθ at s = 0)
 
-so every accepted iteration decreases the error, whatever step it started from.
+so every accepted iteration decreases the error, whatever step it started from. The driver runs
+it with ``ikteach.solve(..., line_search=True)`` (its accepted steps in ``result.history.step``).
 
 Lengths in skeleton units, angles in radians, ``step`` / ``s`` dimensionless.
 """
@@ -17,19 +18,17 @@ Lengths in skeleton units, angles in radians, ``step`` / ``s`` dimensionless.
 from __future__ import annotations
 
 import math
-import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .chain import Chain
-from .driver import REASONS, IKHistory, IKResult, _as_pose, check_target, resolve_chain
-from .jacobian import ChainKinematics
-from .skeleton import Pose, Skeleton
-from .solvers import SOLVERS, SingularJacobianError
+if TYPE_CHECKING:
+    from .chain import Chain
+    from .driver import IKResult
+    from .skeleton import Pose, Skeleton
 
 Array = NDArray[np.float64]
 
@@ -73,95 +72,19 @@ def backtracking(f: Callable[[float], float], f0: float, slope: float, s0: float
 
 
 def solve_backtracking(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain: Chain | None = None,
-                       *, start: str | None = None, end: str | Sequence[str] | None = None,
-                       method: str | Callable[..., Array] = "pinv", step: float = 1.0, shrink: float = 0.5,
-                       c: float = 1e-4, min_step: float = 1e-8, tol: float = 1e-3, max_iter: int = 200,
-                       limits: bool = False, record_poses: bool = False,
-                       **params: Any) -> tuple[IKResult, Array]:
-    """Solve IK like :func:`ikteach.solve`, but choose each iteration's step by backtracking.
+                       *, method: str | Callable[..., Array] = "pinv", step: float = 1.0, shrink: float = 0.5,
+                       c: float = 1e-4, min_step: float = 1e-8, **kw: Any) -> tuple[IKResult, Array]:
+    """``ikteach.solve(..., line_search=True)``, returning the result and its accepted steps.
 
-    Each iteration: ``Δθ = rule(J, e)``; then :func:`backtracking` on ``f(s) = |t − x(θ + s Δθ)|``
-    from ``s = step``. Stops when ``|e| < tol`` (``converged``), after ``max_iter`` iterations, or
-    when no step ``≥ min_step`` decreases the error (``stalled``: ``Δθ`` is not a descent direction
-    any more). Returns the :class:`ikteach.IKResult` and the accepted steps ``s_k`` (one per
-    iteration). ``**params`` go to the rule (``pinv_tol=`` for the pseudoinverse tolerance).
+    Kept for older code: the line search lives in :func:`ikteach.solve` (``line_search=True``,
+    ``armijo=c``, ``shrink=``, ``min_step=``; the steps are in ``result.history.step``).
     """
-    t0 = time.perf_counter()
-    ch = resolve_chain(sk, chain, start, end)
-    theta = _as_pose(sk, pose)
-    if isinstance(method, str):
-        if method not in SOLVERS:
-            raise ValueError(f"unknown method {method!r}; choose one of {', '.join(SOLVERS)}")
-        rule, mname = SOLVERS[method], method
-    else:
-        rule, mname = method, getattr(method, "__name__", "custom")
-    if "pinv_tol" in params:
-        params["tol"] = params.pop("pinv_tol")
-    kin = ChainKinematics(ch, theta)
-    q = theta[ch.dof].copy()
-    lo, hi = ch.lower, ch.upper
-    if limits:
-        q = np.clip(q, lo, hi)
-    x, J = kin.evaluate(q)
-    t = check_target(target, ch.n_effectors) if not ch.pinned else np.concatenate(
-        [check_target(target, len(ch.ends)), x[len(ch.ends):]], axis=0)
+    from .driver import solve  # the driver imports backtracking from here
 
-    def err_at(qq: Array) -> float:
-        xx, _ = kin.evaluate(qq, jac=False)
-        return float(np.linalg.norm(t - xx))
-
-    def moved(qq: Array, dq: Array, s: float) -> Array:
-        qn = qq + s * dq
-        return np.clip(qn, lo, hi) if limits else qn
-
-    errs = [float(np.linalg.norm(t - x))]
-    dnorms: list[float] = []
-    steps: list[float] = []
-    poses = [kin.full_theta(q)] if record_poses else None
-    effs = [x.copy()] if record_poses else None
-    reason, message = "max_iter", ""
-    it = 0
-    while True:
-        if errs[-1] < tol:
-            reason = "converged"
-            break
-        if it >= max_iter:
-            break
-        assert J is not None
-        e = (t - x).reshape(-1)
-        try:
-            dq = np.asarray(rule(J, e, **params), dtype=float)
-        except (SingularJacobianError, np.linalg.LinAlgError) as exc:
-            reason, message = "singular", str(exc)
-            break
-        if not np.all(np.isfinite(dq)):
-            reason, message = "numerical", "the solver returned NaN or inf"
-            break
-        f0 = errs[-1]
-        slope = -float(e @ (J @ dq)) / f0
-        if not slope < 0:
-            reason, message = "stalled", "Δθ is not a descent direction for |e| (slope ≥ 0)"
-            break
-        ls = backtracking(lambda s: err_at(moved(q, dq, s)), f0, slope, step, shrink=shrink, c=c,  # noqa: B023
-                          min_step=min_step)
-        if not ls.accepted:
-            reason, message = "stalled", f"no step ≥ {min_step:g} decreases the error"
-            break
-        q_new = moved(q, dq, ls.s)
-        dnorms.append(float(np.linalg.norm(q_new - q)))
-        steps.append(ls.s)
-        q = q_new
-        it += 1
-        x, J = kin.evaluate(q)
-        errs.append(float(np.linalg.norm(t - x)))
-        if record_poses:
-            poses.append(kin.full_theta(q))  # type: ignore[union-attr]
-            effs.append(x.copy())  # type: ignore[union-attr]
-    hist = IKHistory(np.array(errs), np.array(dnorms), None if poses is None else np.array(poses),
-                     None if effs is None else np.array(effs))
-    res = IKResult(Pose(sk, kin.full_theta(q)), reason == "converged", reason, it, errs[-1], hist, t, ch,
-                   f"{mname} + backtracking", time.perf_counter() - t0, message or REASONS[reason])
-    return res, np.array(steps)
+    res = solve(sk, pose, target, chain, method=method, step=step, line_search=True, armijo=c, shrink=shrink,
+                min_step=min_step, **kw)
+    assert res.history.step is not None
+    return res, res.history.step
 
 
 def _effector_path(result: IKResult) -> Array:

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from operator import mul
 from typing import Any, Protocol
 
 import numpy as np
@@ -37,42 +38,70 @@ class SingularJacobianError(IKTeachError, np.linalg.LinAlgError):
     """The method's formula does not exist at this ``J`` (e.g. ``J Jᵀ`` is singular)."""
 
 
+def cholesky_solve3(a00: float, a01: float, a02: float, a11: float, a12: float, a22: float,
+                    e0: float, e1: float, e2: float) -> tuple[float, float, float] | None:
+    """``y = A⁻¹ e`` for a symmetric 3×3 ``A`` (its upper triangle) by Cholesky ``A = L Lᵀ``, on floats.
+
+    ``L`` column by column (``l00 = √a00``, ``l10 = a01/l00``, …), then ``L y' = e`` forward and
+    ``Lᵀ y = y'`` backward: backward stable like LAPACK's, without NumPy's per-call overhead.
+    Returns ``None`` when ``A`` is not (numerically) positive definite.
+    """
+    if not a00 > 0.0:
+        return None
+    l00 = math.sqrt(a00)
+    l10, l20 = a01 / l00, a02 / l00
+    s11 = a11 - l10 * l10
+    if not s11 > 1e-14 * a11:
+        return None
+    l11 = math.sqrt(s11)
+    l21 = (a12 - l20 * l10) / l11
+    s22 = a22 - l20 * l20 - l21 * l21
+    if not s22 > 1e-14 * a22:
+        return None
+    l22 = math.sqrt(s22)
+    y0 = e0 / l00                       # L y' = e
+    y1 = (e1 - l10 * y0) / l11
+    y2 = (e2 - l20 * y0 - l21 * y1) / l22
+    z2 = y2 / l22                       # Lᵀ y = y'
+    z1 = (y1 - l21 * z2) / l11
+    return (y0 - l10 * z1 - l20 * z2) / l00, z1, z2
+
+
 def solve_damped(J: Array, e: Array, d: float) -> Array:
     """``y = (J Jᵀ + d I)⁻¹ e``, the ``m × m`` solve shared by DLS and LM (``d ≥ 0``, length²).
 
-    For one effector (``m = 3``) it is a Cholesky factorisation ``L Lᵀ`` written out on floats
-    (backward stable, like LAPACK's, without ``numpy.linalg.solve``'s per-call overhead); a matrix
-    that is not positive definite (``d = 0`` and ``J`` rank-deficient) goes to ``numpy.linalg.solve``,
-    which raises :class:`numpy.linalg.LinAlgError` when it is exactly singular.
+    For one effector (``m = 3``) it is :func:`cholesky_solve3`; a matrix that is not positive
+    definite (``d = 0`` and ``J`` rank-deficient) goes to ``numpy.linalg.solve``, which raises
+    :class:`numpy.linalg.LinAlgError` when it is exactly singular.
     """
     A = J @ J.T
-    if A.shape == (3, 3):
-        (a00, a01, a02), (_, a11, a12), (_, _, a22) = A.tolist()
-        a00 += d
-        a11 += d
-        a22 += d
-        if a00 > 0.0:
-            l00 = math.sqrt(a00)
-            l10, l20 = a01 / l00, a02 / l00
-            s11 = a11 - l10 * l10
-            if s11 > 1e-14 * a11:
-                l11 = math.sqrt(s11)
-                l21 = (a12 - l20 * l10) / l11
-                s22 = a22 - l20 * l20 - l21 * l21
-                if s22 > 1e-14 * a22:
-                    l22 = math.sqrt(s22)
-                    e0, e1, e2 = e.tolist()
-                    y0 = e0 / l00                       # L y = e
-                    y1 = (e1 - l10 * y0) / l11
-                    y2 = (e2 - l20 * y0 - l21 * y1) / l22
-                    z2 = y2 / l22                       # Lᵀ z = y
-                    z1 = (y1 - l21 * z2) / l11
-                    return np.array([(y0 - l10 * z1 - l20 * z2) / l00, z1, z2])
-        A[0, 0], A[1, 1], A[2, 2] = a00, a11, a22
-        return np.linalg.solve(A, e)
     if d:
         A.flat[:: A.shape[0] + 1] += d
+    if A.shape == (3, 3):
+        (a00, a01, a02), (_, a11, a12), (_, _, a22) = A.tolist()
+        e0, e1, e2 = e.tolist()
+        y = cholesky_solve3(a00, a01, a02, a11, a12, a22, e0, e1, e2)
+        if y is not None:
+            return np.array(y)
     return np.linalg.solve(A, e)
+
+
+def damped_step3(J: list[list[float]], e: list[float], d: float) -> list[float] | None:
+    """``Δθ = Jᵀ (J Jᵀ + d I)⁻¹ e`` for one effector, on Python floats (the driver's fast path).
+
+    ``J`` is given as its three rows (lists of ``n`` floats) and ``e`` as 3 floats; the same
+    numbers as ``J.T @ solve_damped(J, e, d)``. For a 3 × 12 ``J`` the arithmetic is a few hundred
+    flops, so the ~1 µs a NumPy call costs would dominate. ``None`` when ``J Jᵀ + d I`` is not
+    positive definite (the caller then uses the NumPy form, which raises if it is singular).
+    """
+    J0, J1, J2 = J
+    h = math.hypot  # |J0|² = hypot(*J0)²: one C call instead of n products
+    y = cholesky_solve3(h(*J0) ** 2 + d, sum(map(mul, J0, J1)), sum(map(mul, J0, J2)),
+                        h(*J1) ** 2 + d, sum(map(mul, J1, J2)), h(*J2) ** 2 + d, e[0], e[1], e[2])
+    if y is None:
+        return None
+    y0, y1, y2 = y
+    return [a * y0 + b * y1 + c * y2 for a, b, c in zip(J0, J1, J2, strict=True)]
 
 
 def transpose(J: Array, e: Array, **_: Any) -> Array:
@@ -148,6 +177,11 @@ def dls(J: Array, e: Array, *, lam: float = 0.1, **_: Any) -> Array:
     return J.T @ solve_damped(J, e, lam * lam)
 
 
+def dls_damping(e2: float, *, lam: float = 0.1, **_: Any) -> float:
+    """The ``d`` of :func:`dls` in ``(J Jᵀ + d I)``: ``λ²`` (``e2 = eᵀe`` unused)."""
+    return lam * lam
+
+
 def dls_svd(J: Array, e: Array, *, lam: float = 0.1, **_: Any) -> Array:
     """The SVD form of :func:`dls`: ``Σ σ_i/(σ_i² + λ²) v_i u_iᵀ e`` (same numbers)."""
     U, s, Vt = np.linalg.svd(J, full_matrices=False)
@@ -199,8 +233,12 @@ def lm_chan(J: Array, e: Array, *, lam: float = 1.0, **_: Any) -> Array:
 
     The damping shrinks as the error does, so the end game is Gauss–Newton fast.
     """
-    Ek = 0.5 * float(e @ e)
-    return J.T @ solve_damped(J, e, lam * Ek)
+    return J.T @ solve_damped(J, e, lm_chan_damping(float(e @ e), lam=lam))
+
+
+def lm_chan_damping(e2: float, *, lam: float = 1.0, **_: Any) -> float:
+    """The ``d`` of :func:`lm_chan`: ``λ E_k`` with ``E_k = ½ eᵀe`` (``e2 = eᵀe``)."""
+    return lam * (0.5 * e2)
 
 
 def lm_sugihara(J: Array, e: Array, *, wbar: float = 1e-3, **_: Any) -> Array:
@@ -213,8 +251,12 @@ def lm_sugihara(J: Array, e: Array, *, wbar: float = 1e-3, **_: Any) -> Array:
     ``w̄ ≈ 1e-3 · l²`` for a characteristic length ``l``. Solves unreachable targets to the
     closest point without blowing up.
     """
-    d = 0.5 * float(e @ e) + wbar
-    return J.T @ solve_damped(J, e, d)
+    return J.T @ solve_damped(J, e, lm_sugihara_damping(float(e @ e), wbar=wbar))
+
+
+def lm_sugihara_damping(e2: float, *, wbar: float = 1e-3, **_: Any) -> float:
+    """The ``d`` of :func:`lm_sugihara`: ``E_k + w̄`` with ``E_k = ½ eᵀe`` (``e2 = eᵀe``)."""
+    return 0.5 * e2 + wbar
 
 
 def pinv_nullspace(J: Array, e: Array, *, phi: Array | None = None, tol: float = 1e-6, **_: Any) -> Array:
@@ -247,6 +289,14 @@ SOLVERS: dict[str, Callable[..., Array]] = {
 }
 """Name → Δθ rule. ``"lm"`` is Sugihara's; ``"ccd"`` (not a Jacobian rule) is handled by
 :func:`ikteach.solve` itself and listed in :data:`METHODS`."""
+
+DAMPING: dict[Callable[..., Array], Callable[..., float]] = {
+    dls: dls_damping,
+    lm_chan: lm_chan_damping,
+    lm_sugihara: lm_sugihara_damping,
+}
+"""The rules of the form ``Δθ = Jᵀ (J Jᵀ + d I)⁻¹ e``, each with its ``d(eᵀe, **params)``: for one
+effector :func:`ikteach.solve` computes them with :func:`damped_step3` on floats."""
 
 METHODS: tuple[str, ...] = (*SOLVERS, "ccd")
 """Every ``method=`` that :func:`ikteach.solve` accepts."""
