@@ -48,8 +48,9 @@ class CourseSetup:
 
     def __repr__(self) -> str:
         t = ", ".join(f"{v:.4g}" for v in self.target)
-        return (f"CourseSetup({Path(self.asf).name}{' + ' + Path(self.amc).name if self.amc else ''}, scale {self.scale:g},"
-                f" {self.start} → {self.end}, target ({t}), {self.motion.n_frames} frames)")
+        files = Path(self.asf).name + (" + " + Path(self.amc).name if self.amc else "")
+        return (f"CourseSetup({files}, scale {self.scale:g}, {self.start} → {self.end}, target ({t}),"
+                f" {self.motion.n_frames} frames)")
 
 
 def default_bones(sk: Skeleton) -> tuple[str, str]:
