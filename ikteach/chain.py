@@ -38,6 +38,18 @@ def tree_path(sk: Skeleton, start: str, end: str) -> list[str]:
     return a + list(reversed(b))
 
 
+def default_chain_bones(sk: Skeleton, start: str | None = "lowerback", end: str | None = "rfingers") -> tuple[str, str]:
+    """``(start, end)``: the asked bones when the skeleton has them, else the root's child on the
+    way to the deepest leaf, and that leaf (e.g. a BVH skeleton's finger or toe)."""
+    if start in sk.names and end in sk.names:
+        return str(start), str(end)
+    deepest = max(sk.names, key=sk.depth)  # first of the deepest, in file order
+    anc = sk.ancestors(deepest)
+    s = start if start in sk.names and start in anc else (anc[-2] if len(anc) >= 2 else deepest)
+    e = end if end in sk.names else deepest
+    return str(s), str(e)
+
+
 class Chain:
     """The DOF an IK solve may change and the effector bones it drives.
 

@@ -295,10 +295,9 @@ def _args_reach(p: argparse.ArgumentParser) -> None:
 
 def _cmd_reach(args: argparse.Namespace) -> int:
     from .animate import animate_solve, save_animation
-    from .chain import Chain
+    from .chain import Chain, default_chain_bones
     from .course import reachable_target
     from .driver import solve
-    from .widgets import default_chain_bones
 
     out = _check_out(args.out)
     if args.max_frames < 2:

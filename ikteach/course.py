@@ -20,7 +20,7 @@ from .amc import load_amc
 from .asf import load_asf
 from .bundled import default_paths, load_default
 from .bvh import load_bvh
-from .chain import Chain
+from .chain import Chain, default_chain_bones
 from .fk import forward_kinematics
 from .skeleton import Motion, Pose, Skeleton
 
@@ -55,12 +55,7 @@ class CourseSetup:
 
 def default_bones(sk: Skeleton) -> tuple[str, str]:
     """``lowerback → rfingers`` when the skeleton has them, else the deepest bone's branch from the root's child."""
-    if "lowerback" in sk.names and "rfingers" in sk.names:
-        return "lowerback", "rfingers"
-    deepest = max(sk.names, key=sk.depth)
-    anc = sk.ancestors(deepest)
-    start = anc[-2] if len(anc) >= 2 else deepest
-    return start, deepest
+    return default_chain_bones(sk)
 
 
 def reachable_target(sk: Skeleton, pose: Pose, start: str, end: str, seed: int = 7,

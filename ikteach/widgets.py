@@ -32,7 +32,7 @@ import matplotlib
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .chain import Chain
+from .chain import Chain, default_chain_bones
 from .draw import SkeletonArtist, length_unit, new_figure
 from .errors import IKTeachError
 from .fk import forward_kinematics
@@ -51,18 +51,6 @@ def fmt_number(v: float) -> str:
     if v == int(v) and abs(v) < 1e15:
         return str(int(v))
     return f"{v:.4g}"
-
-
-def default_chain_bones(sk: Skeleton, start: str | None = "lowerback", end: str | None = "rfingers") -> tuple[str, str]:
-    """``(start, end)``: the asked bones when the skeleton has them, else the root's child on the
-    way to the deepest leaf, and that leaf (e.g. a BVH skeleton's finger or toe)."""
-    if start in sk.names and end in sk.names:
-        return str(start), str(end)
-    deepest = max(sk.names, key=sk.depth)  # first of the deepest, in file order
-    anc = sk.ancestors(deepest)
-    s = start if start in sk.names and start in anc else (anc[-2] if len(anc) >= 2 else deepest)
-    e = end if end in sk.names else deepest
-    return str(s), str(e)
 
 
 def error_curve_svg(errors: ArrayLike, tol: float | None = None, unit: str = "m", *, marker: int | None = None,
