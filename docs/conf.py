@@ -29,6 +29,10 @@ import fetch_js  # noqa: E402
 
 import ikteach  # noqa: E402
 
+# Some public names load on first use (ikteach.__getattr__); touch them all so that autodoc sees them.
+for _name in ikteach.__all__:
+    getattr(ikteach, _name)
+
 project = "ikteach"
 author = "the ikteach authors"
 copyright = "the ikteach authors"

@@ -141,6 +141,11 @@ def test_api_lists_solve_and_jacobian_with_rendered_maths(docs_site: str, page: 
         n = page.eval_on_selector(C.API_ENTRY.format(name=name),
                                   "dt => dt.nextElementSibling.querySelectorAll('mjx-container').length")
         assert n >= 1, f"the docstring of ikteach.{name} shows no rendered maths (use :math:`…`)"
+    import ikteach
+
+    ids = set(page.eval_on_selector_all("dt[id^='ikteach.']", "els => els.map(e => e.id)"))
+    undocumented = [n for n in ikteach.__all__ if f"ikteach.{n}" not in ids]
+    assert not undocumented, f"api.html does not document {undocumented}"
     src = page.eval_on_selector_all("script[src]", "els => els.map(e => e.src)")
     assert any("vendor/mathjax" in s for s in src), f"MathJax is not served by the site: {src}"
     assert page.log.errors() == []
