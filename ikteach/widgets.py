@@ -182,7 +182,7 @@ class ReachPanel:
         self.bounds = (blo, bhi)
         cu = self.live
         style = {"description_width": "70px"}
-        wide = W.Layout(width="330px")
+        wide = W.Layout(width="360px")
         self.x, self.y, self.z = (
             W.FloatSlider(value=float(t0[k]), min=float(t0[k] - np.ceil((t0[k] - blo[k]) / sstep) * sstep),
                           max=float(t0[k] + np.ceil((bhi[k] - t0[k]) / sstep) * sstep), step=sstep,
@@ -196,7 +196,9 @@ class ReachPanel:
                                 layout=W.Layout(width="250px"))
         self.method_w = W.Dropdown(options=list(METHODS), value=method, description="method", style=style,
                                    layout=W.Layout(width="250px"))
-        small = W.Layout(width="190px")
+        small = W.Layout(width="200px")
+        # 12 significant digits: 0.1 * R shows as 0.123, not 0.12300000000000001 (a change below 1e-12)
+        step, lam, tol = (float(f"{float(v):.12g}") for v in (step, lam, tol))
         self.step_w = W.FloatText(value=step, description="step", style=style, layout=small,
                                   tooltip="θ ← θ + step·Δθ (dimensionless)")
         self.lam_w = W.FloatText(value=lam, description=f"λ ({self.unit})", style=style, layout=small,
@@ -516,6 +518,14 @@ class ReachPanel:
             self.x.value, self.y.value, self.z.value = (float(v) for v in t)
         self._good["target"] = t
         return self._solve()
+
+    @property
+    def settings(self) -> dict[str, Any]:
+        """The settings the next solve uses (the last good value of each control): ``step``, ``lam``,
+        ``tol``, ``max_iter``, ``method`` and ``target``."""
+        out = dict(self._good)
+        out["target"] = np.array(self._good["target"])
+        return out
 
     @property
     def target(self) -> NDArray[np.float64]:

@@ -160,7 +160,7 @@ def direct_solve(panel: Any, pose: Any) -> Any:
     """``ikteach.solve`` from ``pose`` with the panel's current target and settings."""
     import ikteach
 
-    g = panel._good  # the control values the panel last accepted (what it solved with)
+    g = panel.settings  # the control values the panel last accepted (what it solved with)
     return ikteach.solve(panel.sk, pose, g["target"], chain=panel.chain, method=g["method"], step=g["step"],
                          tol=g["tol"], max_iter=g["max_iter"], lam=g["lam"], **panel.solve_kw)
 
