@@ -102,6 +102,19 @@ def frame_index(motion: Motion, number: int | None) -> int:
     return int(hits[0])
 
 
+def start_pose(ld: Loaded, number: int | None) -> tuple[Pose, int | None]:
+    """The pose at the file's frame ``number`` (default the first) and that frame number; the rest
+    pose (and ``None``) when no motion was loaded."""
+    motion = ld.motion
+    if motion is None:
+        if number is not None:
+            raise ValueError("--frame needs a motion (an AMC file with the ASF, or a BVH file)")
+        return ld.skeleton.rest_pose(), None
+    i = frame_index(motion, number)
+    assert motion.frame_numbers is not None
+    return motion.pose(i), int(motion.frame_numbers[i])
+
+
 def units_of(sk: Skeleton) -> dict[str, Any]:
     """The length / angle / mass units as the file gives them, and the scale applied on loading."""
     if sk.fmt == "asf":
@@ -199,17 +212,8 @@ def _args_fk(p: argparse.ArgumentParser) -> None:
 
 def _cmd_fk(args: argparse.Namespace) -> int:
     ld = load_inputs(args.file, args.amc, args.scale)
-    sk, motion = ld.skeleton, ld.motion
-    if motion is None:
-        if args.frame is not None:
-            raise ValueError("--frame needs a motion (an AMC file after the ASF, or a BVH file)")
-        pose: Pose = sk.rest_pose()
-        frame = None
-    else:
-        i = frame_index(motion, args.frame)
-        pose = motion.pose(i)
-        assert motion.frame_numbers is not None
-        frame = int(motion.frame_numbers[i])
+    sk = ld.skeleton
+    pose, frame = start_pose(ld, args.frame)
     fk = forward_kinematics(sk, pose)
     if args.json:
         print_json({
@@ -303,13 +307,8 @@ def _cmd_reach(args: argparse.Namespace) -> int:
     if args.max_frames < 2:
         raise ValueError("--max-frames must be at least 2")
     ld = load_inputs(args.file, args.amc, args.scale)
-    sk, motion = ld.skeleton, ld.motion
-    if motion is None:
-        if args.frame is not None:
-            raise ValueError("--frame needs a motion (--amc AMC, or a BVH file)")
-        pose: Pose = sk.rest_pose()
-    else:
-        pose = motion.pose(frame_index(motion, args.frame))
+    sk = ld.skeleton
+    pose, _ = start_pose(ld, args.frame)
     start, end = default_chain_bones(sk, args.start or "lowerback", args.end or "rfingers")
     chain = Chain(sk, start=args.start or start, end=args.end or end)  # a bad name lists the valid ones
     target = (np.array(args.target, dtype=float) if args.target is not None
@@ -357,17 +356,8 @@ def _cmd_solve(args: argparse.Namespace) -> int:
     from .driver import solve
 
     ld = load_inputs(args.file, args.amc, args.scale)
-    sk, motion = ld.skeleton, ld.motion
-    if motion is None:
-        if args.frame is not None:
-            raise ValueError("--frame needs a motion (--amc AMC, or a BVH file)")
-        pose: Pose = sk.rest_pose()
-        frame = None
-    else:
-        i = frame_index(motion, args.frame)
-        pose = motion.pose(i)
-        assert motion.frame_numbers is not None
-        frame = int(motion.frame_numbers[i])
+    sk = ld.skeleton
+    pose, frame = start_pose(ld, args.frame)
     chain = Chain(sk, start=args.start, end=args.end)  # a bad name lists the valid ones
     res = solve(sk, pose, np.array(args.target, dtype=float), chain=chain, method=args.method, step=args.step,
                 tol=args.tol, max_iter=args.max_iter, lam=args.lam, limits=args.limits)
