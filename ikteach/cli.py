@@ -141,6 +141,33 @@ def _add_load_args(p: argparse.ArgumentParser) -> None:
 # -- info -----------------------------------------------------------------------------------------
 
 
+def _add_start_args(p: argparse.ArgumentParser) -> None:
+    """The skeleton file, its motion and the start frame, shared by ``solve`` and ``reach``."""
+    p.add_argument("file", nargs="?", help="ASF or BVH file (default: the bundled humanoid)")
+    p.add_argument("--amc", help="AMC motion for the ASF; the solve starts from its frame --frame")
+    p.add_argument("--frame", type=int, default=None,
+                   help="the file's frame number to start from (AMC numbering; BVH from 1); default the first")
+    _add_load_args(p)
+
+
+def _add_solver_args(p: argparse.ArgumentParser) -> None:
+    """The IK settings shared by ``solve`` and ``reach``."""
+    from .solvers import METHODS
+
+    p.add_argument("--method", default="dls", choices=list(METHODS), metavar="M",
+                   help=f"IK method, one of: {', '.join(METHODS)} (default dls)")
+    p.add_argument("--step", type=float, default=1.0, help="θ ← θ + step·Δθ (default 1)")
+    p.add_argument("--tol", type=float, default=1e-3, help="stop when |e| < tol, length units (default 1e-3)")
+    p.add_argument("--max-iter", type=int, default=200, help="at most this many iterations (default 200)")
+    p.add_argument("--lam", type=float, default=None, help="damping λ for dls / dls_svd / lm_chan")
+    p.add_argument("--limits", action="store_true", help="keep every angle inside the ASF limits")
+
+
+def _solver_kw(args: argparse.Namespace) -> dict[str, Any]:
+    return {"method": args.method, "step": args.step, "tol": args.tol, "max_iter": args.max_iter,
+            "lam": args.lam, "limits": args.limits}
+
+
 def _args_info(p: argparse.ArgumentParser) -> None:
     p.add_argument("file", nargs="?", help="ASF or BVH file (default: the bundled humanoid and its motion)")
     p.add_argument("--amc", help="AMC motion for the ASF skeleton")
@@ -272,25 +299,14 @@ def _check_out(out: str) -> Path:
 
 
 def _args_reach(p: argparse.ArgumentParser) -> None:
-    from .solvers import METHODS
-
-    p.add_argument("file", nargs="?", help="ASF or BVH file (default: the bundled humanoid)")
-    p.add_argument("--amc", help="AMC motion for the ASF; the solve starts from its frame --frame")
-    p.add_argument("--frame", type=int, default=None,
-                   help="the file's frame number to start from (AMC numbering; BVH from 1); default the first")
-    _add_load_args(p)
+    _add_start_args(p)
     p.add_argument("--start", help="first bone of the chain (default lowerback, or the root's child on the "
                                    "way to the deepest bone)")
     p.add_argument("--end", help="end bone whose end point reaches the target (default rfingers, or the "
                                  "deepest bone)")
     p.add_argument("--target", type=float, nargs=3, metavar=("X", "Y", "Z"),
                    help="target point in skeleton units (default: a reachable point near the end bone)")
-    p.add_argument("--method", default="dls", choices=list(METHODS), metavar="M",
-                   help=f"IK method, one of: {', '.join(METHODS)} (default dls)")
-    p.add_argument("--step", type=float, default=1.0, help="θ ← θ + step·Δθ (default 1)")
-    p.add_argument("--tol", type=float, default=1e-3, help="stop when |e| < tol, length units (default 1e-3)")
-    p.add_argument("--max-iter", type=int, default=200, help="at most this many iterations (default 200)")
-    p.add_argument("--lam", type=float, default=None, help="damping λ for dls / dls_svd / lm_chan")
+    _add_solver_args(p)
     p.add_argument("--max-frames", type=int, default=200,
                    help="animate at most this many iterations, evenly spread, first and last kept (default 200)")
     p.add_argument("--fps", type=float, default=None, help="frames per second of the output (default 8)")
@@ -313,8 +329,7 @@ def _cmd_reach(args: argparse.Namespace) -> int:
     chain = Chain(sk, start=args.start or start, end=args.end or end)  # a bad name lists the valid ones
     target = (np.array(args.target, dtype=float) if args.target is not None
               else reachable_target(sk, pose, chain.start, chain.end))
-    res = solve(sk, pose, target, chain=chain, method=args.method, step=args.step, tol=args.tol,
-                max_iter=args.max_iter, lam=args.lam, record_poses=True)
+    res = solve(sk, pose, target, chain=chain, record_poses=True, **_solver_kw(args))
     anim = animate_solve(res, max_frames=args.max_frames, interval=1000.0 / (args.fps or 8.0))
     n = anim.n_frames  # type: ignore[attr-defined]
     if n < res.iterations + 1:
@@ -330,24 +345,12 @@ def _cmd_reach(args: argparse.Namespace) -> int:
 
 
 def _args_solve(p: argparse.ArgumentParser) -> None:
-    from .solvers import METHODS
-
-    p.add_argument("file", nargs="?", help="ASF or BVH file (default: the bundled humanoid)")
-    p.add_argument("--amc", help="AMC motion for the ASF; the solve starts from its frame --frame")
-    p.add_argument("--frame", type=int, default=None,
-                   help="the file's frame number to start from (AMC numbering; BVH from 1); default the first")
-    _add_load_args(p)
+    _add_start_args(p)
     p.add_argument("--start", required=True, help="first bone of the chain (e.g. lowerback)")
     p.add_argument("--end", required=True, help="end bone whose end point reaches the target (e.g. rfingers)")
     p.add_argument("--target", type=float, nargs=3, metavar=("X", "Y", "Z"), required=True,
                    help="target point in skeleton units (after --scale)")
-    p.add_argument("--method", default="dls", choices=list(METHODS), metavar="M",
-                   help=f"IK method, one of: {', '.join(METHODS)} (default dls)")
-    p.add_argument("--step", type=float, default=1.0, help="θ ← θ + step·Δθ (default 1)")
-    p.add_argument("--tol", type=float, default=1e-3, help="stop when |e| < tol, length units (default 1e-3)")
-    p.add_argument("--max-iter", type=int, default=200, help="at most this many iterations (default 200)")
-    p.add_argument("--lam", type=float, default=None, help="damping λ for dls / dls_svd / lm_chan")
-    p.add_argument("--limits", action="store_true", help="keep every angle inside the ASF limits")
+    _add_solver_args(p)
     p.add_argument("--json", action="store_true", help="print one JSON object")
 
 
@@ -359,8 +362,7 @@ def _cmd_solve(args: argparse.Namespace) -> int:
     sk = ld.skeleton
     pose, frame = start_pose(ld, args.frame)
     chain = Chain(sk, start=args.start, end=args.end)  # a bad name lists the valid ones
-    res = solve(sk, pose, np.array(args.target, dtype=float), chain=chain, method=args.method, step=args.step,
-                tol=args.tol, max_iter=args.max_iter, lam=args.lam, limits=args.limits)
+    res = solve(sk, pose, np.array(args.target, dtype=float), chain=chain, **_solver_kw(args))
     end = forward_kinematics(sk, res.pose).end_of(chain.end)
     if args.json:
         print_json({
