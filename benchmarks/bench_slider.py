@@ -34,7 +34,7 @@ import numpy as np  # noqa: E402
 from matplotlib.animation import FuncAnimation  # noqa: E402
 
 import ikteach  # noqa: E402
-from ikteach.draw import new_figure  # noqa: E402
+from ikteach.viz.draw import new_figure  # noqa: E402
 
 REPO = Path(__file__).resolve().parent.parent
 DEFAULT_DATA = (REPO / ".." / "shared" / "data").resolve()

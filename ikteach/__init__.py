@@ -1,13 +1,13 @@
 """ikteach: inverse kinematics for motion-capture skeletons, taught step by step.
 
-The flat public API (DESIGN.md §5): load a skeleton and a motion (ASF/AMC, BVH, or the bundled
+The flat public API: load a skeleton and a motion (ASF/AMC, BVH, or the bundled
 humanoid), compute forward kinematics, build chains and Jacobians, and solve IK.
 """
 
 from typing import TYPE_CHECKING, Any
 
-from .amc import load_amc, save_amc
-from .analysis import (
+from .io.amc import load_amc, save_amc
+from .analysis.measures import (
     BenchmarkRow,
     DampingSweep,
     TrackResult,
@@ -21,18 +21,18 @@ from .analysis import (
     track,
     with_all_rotations,
 )
-from .asf import load_asf, save_asf
-from .batch import BatchResult, solve_batch
-from .builders import planar_arm, serial_chain
-from .bundled import default_paths, load_default
-from .bvh import load_bvh, save_bvh
-from .chain import Chain, tree_path
-from .course import CourseSetup, course_setup
-from .driver import IKHistory, IKResult, solve
+from .io.asf import load_asf, save_asf
+from .ik.batch import BatchResult, solve_batch
+from .model.builders import planar_arm, serial_chain
+from .io.bundled import default_paths, load_default
+from .io.bvh import load_bvh, save_bvh
+from .kinematics.chain import Chain, tree_path
+from .course.setup import CourseSetup, course_setup
+from .ik.solve import IKHistory, IKResult, solve
 from .errors import BoneNameError, FrameIndexError, IKFileError, IKTeachError
-from .fk import FKResult, forward_kinematics
-from .jacobian import ChainKinematics, effector_points, jacobian, numerical_jacobian
-from .motion_ik import (
+from .kinematics.fk import FKResult, forward_kinematics
+from .kinematics.jacobian import ChainKinematics, effector_points, jacobian, numerical_jacobian
+from .ik.motion import (
     MotionIKResult,
     blend_weights,
     extremities,
@@ -41,27 +41,30 @@ from .motion_ik import (
     reach_in_motion,
     smoothstep,
 )
-from .rotation import Rx, Ry, Rz
-from .skeleton import Bone, Motion, Pose, Skeleton
-from .solvers import METHODS, SOLVERS, SingularJacobianError
+from .model.rotation import Rx, Ry, Rz
+from .model.skeleton import Bone, Motion, Pose, Skeleton
+from .ik.linesearch import overshoot, path_length, predicted_iterations
+from .ik.rules import METHODS, SOLVERS, SingularJacobianError, pinv_matrix
 
 if TYPE_CHECKING:  # drawing and widgets load matplotlib / ipywidgets only when first used
-    from .animate import animate_motion, animate_solve, save_animation, to_html
-    from .draw import SkeletonArtist
-    from .plots import plot_damping_sweep, plot_error_curves, plot_joint_trajectories, plot_step_sweep
-    from .widgets import ReachPanel
+    from .viz.animate import animate_motion, animate_solve, save_animation, to_html
+    from .viz.draw import SkeletonArtist, length_unit, new_figure
+    from .viz.plots import plot_damping_sweep, plot_error_curves, plot_joint_trajectories, plot_step_sweep
+    from .viz.widgets import ReachPanel
 
 _LAZY = {
-    "animate_motion": "animate",
-    "animate_solve": "animate",
-    "save_animation": "animate",
-    "to_html": "animate",
-    "SkeletonArtist": "draw",
-    "plot_damping_sweep": "plots",
-    "plot_error_curves": "plots",
-    "plot_joint_trajectories": "plots",
-    "plot_step_sweep": "plots",
-    "ReachPanel": "widgets",
+    "animate_motion": "viz.animate",
+    "animate_solve": "viz.animate",
+    "save_animation": "viz.animate",
+    "to_html": "viz.animate",
+    "SkeletonArtist": "viz.draw",
+    "length_unit": "viz.draw",
+    "new_figure": "viz.draw",
+    "plot_damping_sweep": "viz.plots",
+    "plot_error_curves": "viz.plots",
+    "plot_joint_trajectories": "viz.plots",
+    "plot_step_sweep": "viz.plots",
+    "ReachPanel": "viz.widgets",
 }
 
 
@@ -73,8 +76,6 @@ def __getattr__(name: str) -> Any:
         value = getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
         globals()[name] = value
         return value
-    if name in set(_LAZY.values()):
-        return importlib.import_module(f".{name}", __name__)
     raise AttributeError(f"module 'ikteach' has no attribute {name!r}")
 
 
@@ -122,18 +123,24 @@ __all__ = [
     "forward_kinematics",
     "hold_motion",
     "jacobian",
+    "length_unit",
     "load_amc",
     "load_asf",
     "load_bvh",
     "load_default",
     "manipulability",
+    "new_figure",
     "numerical_jacobian",
+    "overshoot",
+    "path_length",
     "pick_bone",
+    "pinv_matrix",
     "planar_arm",
     "plot_damping_sweep",
     "plot_error_curves",
     "plot_joint_trajectories",
     "plot_step_sweep",
+    "predicted_iterations",
     "random_reachable_targets",
     "reach_in_motion",
     "save_amc",

@@ -29,13 +29,13 @@ from typing import Any
 
 import numpy as np
 
-from .amc import load_amc
-from .asf import load_asf
-from .bundled import default_paths, load_default
-from .bvh import load_bvh
+from .io.amc import load_amc
+from .io.asf import load_asf
+from .io.bundled import default_paths, load_default
+from .io.bvh import load_bvh
 from .errors import IKTeachError
-from .fk import forward_kinematics
-from .skeleton import Motion, Pose, Skeleton
+from .kinematics.fk import forward_kinematics
+from .model.skeleton import Motion, Pose, Skeleton
 
 EXIT_USER_ERROR = 2
 
@@ -152,7 +152,7 @@ def _add_start_args(p: argparse.ArgumentParser) -> None:
 
 def _add_solver_args(p: argparse.ArgumentParser) -> None:
     """The IK settings shared by ``solve`` and ``reach``."""
-    from .solvers import METHODS
+    from .ik.rules import METHODS
 
     p.add_argument("--method", default="dls", choices=list(METHODS), metavar="M",
                    help=f"IK method, one of: {', '.join(METHODS)} (default dls)")
@@ -285,7 +285,7 @@ ANIMATION_SUFFIXES = (".gif", ".html", ".mp4")
 
 def _check_out(out: str) -> Path:
     """The output path, after checking its suffix (and that ffmpeg exists for .mp4) before any work."""
-    from .animate import ffmpeg_available
+    from .viz.animate import ffmpeg_available
 
     path = Path(out)
     if path.suffix.lower() not in ANIMATION_SUFFIXES:
@@ -314,10 +314,10 @@ def _args_reach(p: argparse.ArgumentParser) -> None:
 
 
 def _cmd_reach(args: argparse.Namespace) -> int:
-    from .animate import animate_solve, save_animation
-    from .chain import Chain, default_chain_bones
-    from .course import reachable_target
-    from .driver import solve
+    from .viz.animate import animate_solve, save_animation
+    from .kinematics.chain import Chain, default_chain_bones
+    from .course.setup import reachable_target
+    from .ik.solve import solve
 
     out = _check_out(args.out)
     if args.max_frames < 2:
@@ -355,8 +355,8 @@ def _args_solve(p: argparse.ArgumentParser) -> None:
 
 
 def _cmd_solve(args: argparse.Namespace) -> int:
-    from .chain import Chain
-    from .driver import solve
+    from .kinematics.chain import Chain
+    from .ik.solve import solve
 
     ld = load_inputs(args.file, args.amc, args.scale)
     sk = ld.skeleton
@@ -396,7 +396,7 @@ def _args_play(p: argparse.ArgumentParser) -> None:
 
 
 def _cmd_play(args: argparse.Namespace) -> int:
-    from .animate import animate_motion, save_animation
+    from .viz.animate import animate_motion, save_animation
 
     out = _check_out(args.out)
     if args.skip < 1:

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import ikteach
-from ikteach import analysis as A
+from ikteach.analysis import measures as A
 
 
 @pytest.fixture(scope="module")

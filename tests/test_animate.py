@@ -21,8 +21,8 @@ import pytest  # noqa: E402
 from PIL import Image  # noqa: E402
 
 import ikteach  # noqa: E402
-from ikteach import animate  # noqa: E402
-from ikteach.animate import animate_motion, animate_solve, frame_count, save_animation, to_html  # noqa: E402
+from ikteach.viz import animate  # noqa: E402
+from ikteach.viz.animate import animate_motion, animate_solve, frame_count, save_animation, to_html  # noqa: E402
 
 pytestmark = pytest.mark.filterwarnings("ignore:Animation was deleted without rendering")
 

@@ -14,8 +14,8 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
 import ikteach  # noqa: E402
-from ikteach.draw import SkeletonArtist, chain_bones, manipulability_ellipsoid  # noqa: E402
-from ikteach.plots import (  # noqa: E402
+from ikteach.viz.draw import SkeletonArtist, chain_bones, manipulability_ellipsoid  # noqa: E402
+from ikteach.viz.plots import (  # noqa: E402
     plot_damping_sweep,
     plot_error_curves,
     plot_joint_trajectories,

@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 from ikteach import Rx, Ry, Rz
-from ikteach import exercises as X
-from ikteach.exercises import solutions as S
+from ikteach.course import exercises as X
+from ikteach.course.exercises import solutions as S
 
 
 def _stub(*_: Any) -> Any:

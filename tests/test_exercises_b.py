@@ -6,8 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-import ikteach.exercises as ex
-from ikteach.exercises import solutions_b as S
+import ikteach.course.exercises as ex
+from ikteach.course.exercises import solutions_b as S
 
 
 def _dls_lam_not_squared(J, e, lam):

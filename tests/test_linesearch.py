@@ -1,4 +1,4 @@
-"""The backtracking line search (ikteach.linesearch, ``solve(..., line_search=True)``) and the step-size metrics."""
+"""The backtracking line search (ikteach.ik.linesearch, ``solve(..., line_search=True)``) and the step-size metrics."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import ikteach
-from ikteach.linesearch import backtracking, overshoot, path_length, predicted_iterations, solve_backtracking
+from ikteach.ik.linesearch import backtracking, overshoot, path_length, predicted_iterations, solve_backtracking
 
 
 def test_backtracking_halves_until_armijo_holds() -> None:

@@ -1,4 +1,4 @@
-"""ikteach.motion_ik: blend weights, held clips, limb ends, a reach blended into a clip."""
+"""ikteach.ik.motion: blend weights, held clips, limb ends, a reach blended into a clip."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import ikteach
-from ikteach import motion_ik as MI
+from ikteach.ik import motion as MI
 
 
 def test_blend_weights_shape_and_ends():

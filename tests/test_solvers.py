@@ -8,7 +8,7 @@ import pytest
 import scipy.linalg
 
 import ikteach as ik
-from ikteach import solvers as S
+from ikteach.ik import rules as S
 
 
 def cases(seed: int = 0):

@@ -23,7 +23,7 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
 import ikteach  # noqa: E402
-from ikteach.widgets import READOUT_CLASS, ReachPanel, default_chain_bones, fmt_number  # noqa: E402
+from ikteach.viz.widgets import READOUT_CLASS, ReachPanel, default_chain_bones, fmt_number  # noqa: E402
 
 
 @pytest.fixture(scope="module")
