@@ -6,7 +6,6 @@ humanoid), compute forward kinematics, build chains and Jacobians, and solve IK.
 
 from typing import TYPE_CHECKING, Any
 
-from .io.amc import load_amc, save_amc
 from .analysis.measures import (
     BenchmarkRow,
     DampingSweep,
@@ -21,17 +20,10 @@ from .analysis.measures import (
     track,
     with_all_rotations,
 )
-from .io.asf import load_asf, save_asf
-from .ik.batch import BatchResult, solve_batch
-from .model.builders import planar_arm, serial_chain
-from .io.bundled import default_paths, load_default
-from .io.bvh import load_bvh, save_bvh
-from .kinematics.chain import Chain, tree_path
 from .course.setup import CourseSetup, course_setup
-from .ik.solve import IKHistory, IKResult, solve
 from .errors import BoneNameError, FrameIndexError, IKFileError, IKTeachError
-from .kinematics.fk import FKResult, forward_kinematics
-from .kinematics.jacobian import ChainKinematics, effector_points, jacobian, numerical_jacobian
+from .ik.batch import BatchResult, solve_batch
+from .ik.linesearch import overshoot, path_length, predicted_iterations
 from .ik.motion import (
     MotionIKResult,
     blend_weights,
@@ -41,10 +33,18 @@ from .ik.motion import (
     reach_in_motion,
     smoothstep,
 )
+from .ik.rules import METHODS, SOLVERS, SingularJacobianError, pinv_matrix
+from .ik.solve import IKHistory, IKResult, solve
+from .io.amc import load_amc, save_amc
+from .io.asf import load_asf, save_asf
+from .io.bundled import default_paths, load_default
+from .io.bvh import load_bvh, save_bvh
+from .kinematics.chain import Chain, tree_path
+from .kinematics.fk import FKResult, forward_kinematics
+from .kinematics.jacobian import ChainKinematics, effector_points, jacobian, numerical_jacobian
+from .model.builders import planar_arm, serial_chain
 from .model.rotation import Rx, Ry, Rz
 from .model.skeleton import Bone, Motion, Pose, Skeleton
-from .ik.linesearch import overshoot, path_length, predicted_iterations
-from .ik.rules import METHODS, SOLVERS, SingularJacobianError, pinv_matrix
 
 if TYPE_CHECKING:  # drawing and widgets load matplotlib / ipywidgets only when first used
     from .viz.animate import animate_motion, animate_solve, save_animation, to_html

@@ -29,11 +29,11 @@ from typing import Any
 
 import numpy as np
 
+from .errors import IKTeachError
 from .io.amc import load_amc
 from .io.asf import load_asf
 from .io.bundled import default_paths, load_default
 from .io.bvh import load_bvh
-from .errors import IKTeachError
 from .kinematics.fk import forward_kinematics
 from .model.skeleton import Motion, Pose, Skeleton
 
@@ -314,10 +314,10 @@ def _args_reach(p: argparse.ArgumentParser) -> None:
 
 
 def _cmd_reach(args: argparse.Namespace) -> int:
-    from .viz.animate import animate_solve, save_animation
-    from .kinematics.chain import Chain, default_chain_bones
     from .course.setup import reachable_target
     from .ik.solve import solve
+    from .kinematics.chain import Chain, default_chain_bones
+    from .viz.animate import animate_solve, save_animation
 
     out = _check_out(args.out)
     if args.max_frames < 2:
@@ -355,8 +355,8 @@ def _args_solve(p: argparse.ArgumentParser) -> None:
 
 
 def _cmd_solve(args: argparse.Namespace) -> int:
-    from .kinematics.chain import Chain
     from .ik.solve import solve
+    from .kinematics.chain import Chain
 
     ld = load_inputs(args.file, args.amc, args.scale)
     sk = ld.skeleton

@@ -19,8 +19,8 @@ import pytest  # noqa: E402
 from PIL import Image  # noqa: E402
 
 import ikteach  # noqa: E402
-from ikteach.viz import animate  # noqa: E402
 from ikteach.cli import main  # noqa: E402
+from ikteach.viz import animate  # noqa: E402
 
 FRAME_RE = re.compile(r"frames\[\d+\] = \"data:image/png;base64,")
 HOMEWORK_TARGET = ["-0.0692501", "3.85358", "-1.63441"]

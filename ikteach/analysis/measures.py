@@ -24,8 +24,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..kinematics.chain import Chain
 from ..ik.solve import IKResult, solve
+from ..kinematics.chain import Chain
 from ..kinematics.jacobian import ChainKinematics, jacobian
 from ..model.skeleton import Pose, Skeleton
 

@@ -25,9 +25,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..kinematics.chain import Chain
-from .solve import _as_pose, resolve_chain
 from ..kinematics.jacobian import ChainKinematics
 from ..model.skeleton import Pose, Skeleton
+from .solve import _as_pose, resolve_chain
 
 Array = NDArray[np.float64]
 BATCH_METHODS = ("lm", "lm_chan", "dls")

@@ -27,8 +27,8 @@ from numpy.typing import ArrayLike, NDArray
 
 if TYPE_CHECKING:
     from ..kinematics.chain import Chain
-    from .solve import IKResult
     from ..model.skeleton import Pose, Skeleton
+    from .solve import IKResult
 
 Array = NDArray[np.float64]
 

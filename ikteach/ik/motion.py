@@ -22,9 +22,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..kinematics.chain import Chain
-from .solve import IKResult, solve
 from ..kinematics.fk import forward_kinematics
 from ..model.skeleton import Motion, Pose, Skeleton
+from .solve import IKResult, solve
 
 Array = NDArray[np.float64]
 

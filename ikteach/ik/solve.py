@@ -31,8 +31,8 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..kinematics.chain import Chain
 from ..kinematics.jacobian import ChainKinematics
-from .linesearch import backtracking
 from ..model.skeleton import Pose, Skeleton
+from .linesearch import backtracking
 from .rules import DAMPING, SOLVERS, SingularJacobianError, damped_step3
 
 Array = NDArray[np.float64]

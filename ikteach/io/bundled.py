@@ -5,9 +5,9 @@ from __future__ import annotations
 from importlib import resources
 from pathlib import Path
 
+from ..model.skeleton import Motion, Skeleton
 from .amc import load_amc
 from .asf import load_asf
-from ..model.skeleton import Motion, Skeleton
 
 
 def default_paths() -> tuple[Path, Path]:

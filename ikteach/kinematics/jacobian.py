@@ -21,10 +21,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .chain import Chain
-from .fk import forward_kinematics
 from ..model.rotation import axis_rotation
 from ..model.skeleton import Pose, Skeleton
+from .chain import Chain
+from .fk import forward_kinematics
 
 
 @dataclass(frozen=True)

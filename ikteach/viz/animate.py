@@ -23,10 +23,10 @@ import numpy as np
 from matplotlib.animation import FFMpegWriter, FuncAnimation, HTMLWriter, PillowWriter
 from numpy.typing import NDArray
 
-from .draw import SkeletonArtist, length_unit, new_figure
 from ..errors import IKTeachError
 from ..kinematics.fk import forward_kinematics
 from ..model.skeleton import Motion, Skeleton
+from .draw import SkeletonArtist, length_unit, new_figure
 
 __all__ = ["animate_solve", "animate_motion", "to_html", "save_animation", "ffmpeg_available", "frame_count"]
 

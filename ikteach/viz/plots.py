@@ -15,8 +15,8 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from numpy.typing import ArrayLike, NDArray
 
-from .draw import length_unit, new_figure
 from ..model.skeleton import Motion, Skeleton
+from .draw import length_unit, new_figure
 
 __all__ = ["plot_error_curves", "plot_step_sweep", "plot_damping_sweep", "plot_joint_trajectories"]
 

@@ -32,11 +32,11 @@ import matplotlib
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..kinematics.chain import Chain, default_chain_bones
-from .draw import SkeletonArtist, length_unit, new_figure
 from ..errors import IKTeachError
+from ..kinematics.chain import Chain, default_chain_bones
 from ..kinematics.fk import forward_kinematics
 from ..model.skeleton import Pose, Skeleton
+from .draw import SkeletonArtist, length_unit, new_figure
 
 __all__ = ["ReachPanel", "default_chain_bones", "error_curve_svg", "fmt_number"]
 

@@ -7,7 +7,7 @@ from typing import Any
 
 from . import contract as C
 from .conftest import Server
-from .reach import check_method_switch, check_target_slider, check_same_state, wait_for_panel
+from .reach import check_method_switch, check_same_state, check_target_slider, wait_for_panel
 
 RUN_TIMEOUT_S = 300
 

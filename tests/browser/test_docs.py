@@ -5,7 +5,6 @@ Needs ``docs/_build/html`` (``python -m sphinx -W -b html docs docs/_build/html`
 
 from __future__ import annotations
 
-import re
 from pathlib import Path
 from typing import Any
 

@@ -9,7 +9,7 @@ from typing import Any
 
 from . import contract as C
 from .conftest import Server, interactive_notebook
-from .reach import check_target_slider, check_same_state, wait_for_panel
+from .reach import check_same_state, check_target_slider, wait_for_panel
 
 OPEN_TIMEOUT_S = 120
 RUN_TIMEOUT_S = 300
