@@ -24,7 +24,7 @@ import warnings
 import numpy as np
 
 import ikteach as ik
-from ikteach.kinematics.jacobian import ChainKinematics
+from ikteach.kinematics.kernel import ChainKinematics
 
 LENGTHS = (0.18, 0.30, 0.25, 0.08)
 REACH = sum(LENGTHS)

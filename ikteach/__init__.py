@@ -21,7 +21,17 @@ from .analysis.measures import (
     with_all_rotations,
 )
 from .course.setup import CourseSetup, course_setup
-from .errors import BoneNameError, FrameIndexError, IKFileError, IKTeachError
+from .errors import (
+    BoneNameError,
+    ChainError,
+    FrameIndexError,
+    IKFileError,
+    IKTeachError,
+    InputError,
+    ParameterError,
+    PoseError,
+    TargetError,
+)
 from .ik.batch import BatchResult, solve_batch
 from .ik.linesearch import overshoot, path_length, predicted_iterations
 from .ik.motion import (
@@ -41,7 +51,8 @@ from .io.bundled import default_paths, load_default
 from .io.bvh import load_bvh, save_bvh
 from .kinematics.chain import Chain, tree_path
 from .kinematics.fk import FKResult, forward_kinematics
-from .kinematics.jacobian import ChainKinematics, effector_points, jacobian, numerical_jacobian
+from .kinematics.jacobian import effector_points, jacobian, numerical_jacobian
+from .kinematics.kernel import ChainKinematics
 from .model.builders import planar_arm, serial_chain
 from .model.rotation import Rx, Ry, Rz
 from .model.skeleton import Bone, Motion, Pose, Skeleton
@@ -87,6 +98,7 @@ __all__ = [
     "Bone",
     "BoneNameError",
     "Chain",
+    "ChainError",
     "ChainKinematics",
     "CourseSetup",
     "DampingSweep",
@@ -96,16 +108,20 @@ __all__ = [
     "IKHistory",
     "IKResult",
     "IKTeachError",
+    "InputError",
     "METHODS",
+    "ParameterError",
     "Motion",
     "MotionIKResult",
     "Pose",
+    "PoseError",
     "ReachPanel",
     "Rx",
     "Ry",
     "Rz",
     "SOLVERS",
     "SingularJacobianError",
+    "TargetError",
     "Skeleton",
     "SkeletonArtist",
     "TrackResult",

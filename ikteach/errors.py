@@ -13,6 +13,28 @@ class IKTeachError(Exception):
     """Base class of all ikteach errors."""
 
 
+class InputError(IKTeachError, ValueError):
+    """A value passed to ikteach is not usable (a ``ValueError`` too, so ``except ValueError``
+    keeps working); the message says which argument and what is wrong with it."""
+
+
+class PoseError(InputError):
+    """A pose (``theta``) of the wrong shape for the skeleton, or with NaN/inf in it."""
+
+
+class TargetError(InputError):
+    """An IK target of the wrong shape, or not finite."""
+
+
+class ChainError(InputError):
+    """A chain that cannot be built (bones not connected, no DOF, an effector twice, ...)."""
+
+
+class ParameterError(InputError):
+    """A solver or drawing setting outside its range (``step <= 0``, ``max_iter < 1``, an unknown
+    method, ...)."""
+
+
 class IKFileError(IKTeachError, ValueError):
     """A motion-capture file (ASF, AMC, BVH) could not be read.
 

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import ikteach as ik
-from ikteach.kinematics.jacobian import ChainKinematics
+from ikteach.kinematics.kernel import ChainKinematics
 
 
 @pytest.fixture(scope="module")

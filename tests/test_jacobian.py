@@ -9,7 +9,7 @@ import pytest
 from conftest import ASF_FILES, BVH_FILES, data_path
 
 import ikteach as ik
-from ikteach.kinematics.jacobian import ChainKinematics
+from ikteach.kinematics.kernel import ChainKinematics
 
 
 def rel_err(J: np.ndarray, Jn: np.ndarray) -> float:

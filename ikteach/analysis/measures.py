@@ -26,7 +26,8 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..ik.solve import IKResult, solve
 from ..kinematics.chain import Chain
-from ..kinematics.jacobian import ChainKinematics, jacobian
+from ..kinematics.jacobian import jacobian
+from ..kinematics.kernel import ChainKinematics
 from ..model.skeleton import Pose, Skeleton
 
 Array = NDArray[np.float64]

@@ -25,7 +25,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..kinematics.chain import Chain
-from ..kinematics.jacobian import ChainKinematics
+from ..kinematics.kernel import ChainKinematics
 from ..model.skeleton import Pose, Skeleton
 from .solve import _as_pose, resolve_chain
 

@@ -30,7 +30,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..kinematics.chain import Chain
-from ..kinematics.jacobian import ChainKinematics
+from ..kinematics.kernel import ChainKinematics
 from ..model.skeleton import Pose, Skeleton
 from .linesearch import backtracking
 from .rules import DAMPING, SOLVERS, SingularJacobianError, damped_step3

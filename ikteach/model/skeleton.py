@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..errors import BoneNameError, FrameIndexError, IKTeachError
+from ..errors import BoneNameError, FrameIndexError, IKTeachError, PoseError
 from .rotation import order_matrix
 
 ROT_DOFS = ("rx", "ry", "rz")
@@ -225,7 +225,33 @@ class Skeleton:
 def _check_theta(sk: Skeleton, theta: ArrayLike) -> NDArray[np.float64]:
     th = np.array(theta, dtype=float)
     if th.shape[-1:] != (sk.n_dof,):
-        raise ValueError(f"theta has shape {th.shape}; this skeleton has {sk.n_dof} DOF")
+        raise PoseError(f"theta has shape {th.shape}; this skeleton has {sk.n_dof} DOF")
+    return th
+
+
+def theta_of(sk: Skeleton, pose: Pose | Motion | ArrayLike | None, *, frames: bool = False,
+             what: str = "pose") -> NDArray[np.float64]:
+    """The one conversion of a pose argument to ``theta`` (radians / length units, laid out as
+    ``sk.dof_names``): a :class:`Pose`, an array of ``sk.n_dof`` values, or ``None`` (the rest
+    pose, all zeros). With ``frames=True`` a :class:`Motion` or a ``(frames, n_dof)`` array is
+    accepted too. Raises :class:`~ikteach.errors.PoseError` (naming ``what``) for a wrong shape
+    or a NaN/inf value. The result may share memory with the argument: do not write to it."""
+    if pose is None:
+        return np.zeros(sk.n_dof)
+    if isinstance(pose, Pose):
+        th = pose.theta
+    elif isinstance(pose, Motion):
+        if not frames:
+            raise PoseError(f"the {what} is a whole Motion; pass one frame, e.g. motion.pose(0)")
+        th = pose.frames
+    else:
+        th = np.asarray(pose, dtype=float)
+    ok = th.shape == (sk.n_dof,) or (frames and th.ndim == 2 and th.shape[1] == sk.n_dof)
+    if not ok:
+        want = f"({sk.n_dof},)" + (f" or (frames, {sk.n_dof})" if frames else "")
+        raise PoseError(f"the {what} has shape {th.shape}; this skeleton has {sk.n_dof} DOF, so expected {want}")
+    if not np.isfinite(th).all():
+        raise PoseError(f"the {what} contains NaN or inf")
     return th
 
 
