@@ -87,6 +87,8 @@ def __getattr__(name: str) -> Any:
         value = getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
         globals()[name] = value
         return value
+    if name == "exercises":  # the course's checkers: ``from ikteach import exercises``
+        return importlib.import_module(".course.exercises", __name__)
     raise AttributeError(f"module 'ikteach' has no attribute {name!r}")
 
 
