@@ -1,4 +1,4 @@
-"""The ``ikteach`` command line (DESIGN.md §5).
+"""The ``ikteach`` command line (also ``python -m ikteach``).
 
 Subcommands::
 

@@ -38,7 +38,8 @@ bone("lowerback", "root", (0.0, 1.0, 0.0), 0.11, (0, 0, 0), ("rx", "ry", "rz"), 
 bone("upperback", "lowerback", (0.0, 1.0, 0.0), 0.11, (0, 0, 0), ("rx", "ry", "rz"), ((-20, 45), (-30, 30), (-30, 30)))
 bone("thorax", "upperback", (0.0, 1.0, 0.0), 0.11, (0, 0, 0), ("rx", "ry", "rz"), ((-20, 45), (-30, 30), (-30, 30)))
 bone("lowerneck", "thorax", (0.0, 1.0, 0.02), 0.085, (0, 0, 0), ("rx", "ry", "rz"), ((-20, 45), (-30, 30), (-30, 30)))
-bone("upperneck", "lowerneck", (0.0, 1.0, 0.02), 0.085, (0, 0, 0), ("rx", "ry", "rz"), ((-20, 45), (-30, 30), (-30, 30)))
+bone("upperneck", "lowerneck", (0.0, 1.0, 0.02), 0.085, (0, 0, 0), ("rx", "ry", "rz"),
+     ((-20, 45), (-30, 30), (-30, 30)))
 bone("head", "upperneck", (0.0, 1.0, 0.05), 0.13, (0, 0, 0), ("rx", "ry", "rz"), ((-20, 45), (-30, 30), (-30, 30)))
 for side, sx in (("l", 1.0), ("r", -1.0)):
     bone(f"{side}clavicle", "thorax", (sx, 0.12, 0.0), 0.17, (0, 0, 0), ("ry", "rz"),
@@ -138,7 +139,8 @@ def write_amc(asf: Path, path: Path, fps: int = 60, seconds: float = 3.0) -> Non
     F[:, sk.dof_index("root", "ty")] = -low
     assert np.all(F >= sk.lower - 1e-9) and np.all(F <= sk.upper + 1e-9), "motion violates limits"
     ikteach.save_amc(path, sk, ikteach.Motion(sk, F))
-    txt = path.read_text().replace("# written by ikteach", "# ikteach bundled clip: 3 s at 60 fps, walk and wave (procedural)")
+    txt = path.read_text().replace("# written by ikteach",
+                                   "# ikteach bundled clip: 3 s at 60 fps, walk and wave (procedural)")
     txt = txt.replace(f"#!OML:ASF {asf}", "#!OML:ASF humanoid.asf")
     path.write_text(txt)
 
