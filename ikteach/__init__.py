@@ -6,6 +6,7 @@ humanoid), compute forward kinematics, build chains and Jacobians, and solve IK.
 
 from typing import TYPE_CHECKING, Any
 
+from .analysis.convergence import ConvergenceOrder, convergence_order
 from .analysis.measures import (
     BenchmarkRow,
     DampingSweep,
@@ -102,6 +103,7 @@ __all__ = [
     "Chain",
     "ChainError",
     "ChainKinematics",
+    "ConvergenceOrder",
     "CourseSetup",
     "DampingSweep",
     "FKResult",
@@ -132,6 +134,7 @@ __all__ = [
     "benchmark",
     "blend_weights",
     "condition_number",
+    "convergence_order",
     "course_setup",
     "damping_sweep",
     "default_paths",
