@@ -1,33 +1,84 @@
-"""Reading text files for the parsers: universal newlines, comments, numbers with line numbers."""
+"""Reading text files for the parsers: universal newlines, comments, numbers with line numbers.
+
+Text is UTF-8 (a byte-order mark is skipped); a UTF-16 file with its byte-order mark is decoded
+as UTF-16; a byte that is not valid UTF-8 is read as Latin-1 (one character per byte), so a
+Latin-1 file reads as Latin-1 and line numbers never shift.
+"""
 
 from __future__ import annotations
 
+import codecs
+import io
 import math
+from collections.abc import Iterator
 from pathlib import Path
 
 from ..errors import IKFileError
 
 
-def read_lines(path: str | Path, kind: str) -> list[str]:
-    """The lines of a text file (``\\n``, ``\\r\\n`` or ``\\r``); a clear error for binary or empty files."""
-    p = Path(path)
+def _latin1_fallback(exc: UnicodeError) -> tuple[str, int]:
+    """Codec error handler: bytes that are not valid UTF-8 are read as Latin-1 characters."""
+    if not isinstance(exc, UnicodeDecodeError):  # pragma: no cover - only registered for decoding
+        raise exc
+    return exc.object[exc.start:exc.end].decode("latin-1"), exc.end
+
+
+codecs.register_error("ikteach-latin1", _latin1_fallback)
+
+
+def encoding_of(head: bytes) -> str:
+    """The codec for a file that starts with ``head``: ``utf-8-sig`` / ``utf-16`` after a
+    byte-order mark, else ``utf-8``."""
+    if head.startswith(codecs.BOM_UTF8):
+        return "utf-8-sig"
+    if head.startswith((codecs.BOM_UTF16_LE, codecs.BOM_UTF16_BE)):
+        return "utf-16"
+    return "utf-8"
+
+
+def _open(p: Path, kind: str) -> io.BufferedReader:
     try:
-        data = p.read_bytes()
+        if p.is_dir():
+            raise IsADirectoryError
+        return p.open("rb")
     except FileNotFoundError:
         raise IKFileError(p, None, f"no such {kind} file") from None
     except IsADirectoryError:
         raise IKFileError(p, None, f"is a directory, not an {kind} file") from None
     except OSError as exc:
         raise IKFileError(p, None, f"cannot read: {exc.strerror}") from None
-    if not data.strip():
-        raise IKFileError(p, None, f"the file is empty; expected an {kind} file")
-    if b"\x00" in data:
+
+
+def iter_lines(path: str | Path, kind: str) -> Iterator[str]:
+    """The lines of a text file one at a time, with the rules of :func:`read_lines` (line ends,
+    encodings, errors for binary or empty files), without holding the file in memory."""
+    p = Path(path)
+    with _open(p, kind) as fh:
+        enc = encoding_of(fh.peek(4)[:4])
+        text = io.TextIOWrapper(fh, encoding=enc, errors="ikteach-latin1", newline=None)
+        blank = True
+        for ln, line in enumerate(text, start=1):
+            if "\x00" in line:
+                raise IKFileError(p, ln, f"binary data (NUL byte): this is not an {kind} text file")
+            if blank and not line.isspace():
+                blank = False
+            yield line[:-1] if line.endswith("\n") else line
+        if blank:
+            raise IKFileError(p, None, f"the file is empty; expected an {kind} file")
+
+
+def read_lines(path: str | Path, kind: str) -> list[str]:
+    """The lines of a text file (``\\n``, ``\\r\\n`` or ``\\r``); a clear error for binary or empty files."""
+    p = Path(path)
+    with _open(p, kind) as fh:
+        data = fh.read()
+    enc = encoding_of(data[:4])
+    if enc != "utf-16" and b"\x00" in data:
         line = data[: data.index(b"\x00")].count(b"\n") + 1
         raise IKFileError(p, line, f"binary data (NUL byte): this is not an {kind} text file")
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError:
-        text = data.decode("latin-1")
+    text = data.decode(enc, errors="ikteach-latin1")
+    if not text.strip():
+        raise IKFileError(p, None, f"the file is empty; expected an {kind} file")
     # Only \n, \r\n and \r end a line (str.splitlines would also split on \x0b, \x1c, \x85, \u2028 …,
     # and the line numbers in error messages would no longer match what an editor shows).
     lines = text.replace("\r\n", "\n").replace("\r", "\n").split("\n")
