@@ -1,11 +1,19 @@
-"""Every course notebook runs top to bottom from a fresh kernel, on the bundled skeleton and on the
-course homework files (``../shared/data``), with no error output; and committed notebooks carry no
-outputs or execution counts.
+"""Every course notebook runs top to bottom from a fresh kernel on four skeletons, with no error
+output; and committed notebooks carry no outputs or execution counts.
 
-The claims of each notebook are ``assert`` cells inside it, so running it is testing them. A
-notebook runs in a temporary working directory (nothing it writes lands in the repository) with
+The skeletons (``SKELETONS``; each is a set of ``IKTEACH_*`` variables that ``course_setup()``
+reads): ``bundled`` (the humanoid shipped with the package, no variable set), ``course`` (the
+homework files ``nycu_skeleton.asf`` + ``nycu_IK.amc`` at scale 0.4), ``cmu07`` (CMU subject 07's
+ASF with its walk, ``07_05-walk.amc``) and ``bvh02`` (the BVH conversion of CMU 02_01). The last
+three come from ``../shared/data`` and are skipped when it is missing. Every notebook runs on all
+four: a notebook's claims that depend on the data state their condition and print what they found
+instead of failing.
+
+The claims of each notebook are checks inside it, so running it is testing them. A notebook runs
+in a temporary working directory (nothing it writes lands in the repository) with
 ``MPLBACKEND=Agg``. ``IKTEACH_NB_MAX_SECONDS`` (default 90) bounds one notebook's wall time: the
 course budget is 30 s per notebook on a quiet machine, the bound leaves room for a busy one.
+``IKTEACH_NB_SKELETONS`` (comma-separated ids, default all) runs a subset.
 """
 
 from __future__ import annotations
@@ -30,6 +38,28 @@ COURSE_ENV = {
     "IKTEACH_AMC": str(DATA / "amc" / "nycu_IK.amc"),
     "IKTEACH_SCALE": "0.4",
 }
+
+#: id → the IKTEACH_* variables of that skeleton ({} = the bundled humanoid).
+SKELETONS: dict[str, dict[str, str]] = {
+    "bundled": {},
+    "course": COURSE_ENV,
+    "cmu07": {"IKTEACH_ASF": str(DATA / "asf" / "07-walk.asf"),
+              "IKTEACH_AMC": str(DATA / "amc" / "07_05-walk.amc")},
+    "bvh02": {"IKTEACH_ASF": str(DATA / "bvh" / "02_01.bvh")},
+}
+_ONLY = [k for k in os.environ.get("IKTEACH_NB_SKELETONS", "").split(",") if k]
+SKELETON_IDS = [k for k in SKELETONS if not _ONLY or k in _ONLY]
+
+
+def skeleton_env(skeleton: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A clean environment with the IKTEACH_* variables of ``skeleton`` (skip when its files are missing)."""
+    env = SKELETONS[skeleton]
+    missing = [v for v in env.values() if v.startswith(str(DATA)) and not Path(v).is_file()]
+    if missing:
+        pytest.skip(f"{skeleton}: {DATA_MISSING_REASON} ({missing[0]})")
+    _clean_env(monkeypatch)
+    for k, v in env.items():
+        monkeypatch.setenv(k, v)
 
 
 def _clean_env(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -68,18 +98,10 @@ def test_there_are_notebooks() -> None:
     assert len(NOTEBOOKS) >= 5, NOTEBOOKS
 
 
+@pytest.mark.parametrize("skeleton", SKELETON_IDS)
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
-def test_notebook_runs_on_bundled_skeleton(path: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    _clean_env(monkeypatch)
-    _run(path, tmp_path)
-
-
-@pytest.mark.skipif(not DATA.is_dir(), reason=DATA_MISSING_REASON)
-@pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
-def test_notebook_runs_on_course_files(path: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    _clean_env(monkeypatch)
-    for k, v in COURSE_ENV.items():
-        monkeypatch.setenv(k, v)
+def test_notebook_runs(path: Path, skeleton: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    skeleton_env(skeleton, monkeypatch)
     _run(path, tmp_path)
 
 

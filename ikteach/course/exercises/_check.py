@@ -7,6 +7,7 @@ to bottom): it prints one line and returns a :class:`Check`, truthy when the ans
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -34,8 +35,21 @@ class Check:
     __repr__ = __str__
 
 
+#: ``(file, line)`` of every ``raise Hint(...)`` that has run in this process. The tests read it to
+#: show that each hint branch of each checker is reached by some wrong answer.
+RAISED: set[tuple[str, int]] = set()
+
+
 class Hint(Exception):
-    """Raised inside a checker to stop at the first problem found; its text is the hint."""
+    """Raised inside a checker to stop at the first problem found; its text is the hint.
+
+    Creating one records where it was raised (:data:`RAISED`).
+    """
+
+    def __init__(self, text: str) -> None:
+        super().__init__(text)
+        where = sys._getframe(1)  # the ``raise Hint(...)`` line (its first line when it spans several)
+        RAISED.add((where.f_code.co_filename, where.f_lineno))
 
 
 def verdict(name: str, run: Callable[[], str], quiet: bool = False) -> Check:

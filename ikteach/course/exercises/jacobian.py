@@ -22,6 +22,27 @@ def _planar(t1: float, t2: float, l1: float, l2: float) -> np.ndarray:
     return np.array([[-l1 * s1 - l2 * s12, -l2 * s12], [l1 * c1 + l2 * c12, l2 * c12]])
 
 
+_PLANAR_ENTRIES = (("∂x/∂θ1", "−l1 sin θ1 − l2 sin(θ1+θ2)"), ("∂x/∂θ2", "−l2 sin(θ1+θ2)"),
+                   ("∂y/∂θ1", "l1 cos θ1 + l2 cos(θ1+θ2)"), ("∂y/∂θ2", "l2 cos(θ1+θ2)"))
+
+
+def _planar_reason(got: np.ndarray, want: np.ndarray, t1: float, t2: float, l1: float, l2: float) -> str:
+    """Why a 2 × 2 answer is wrong: the pattern of the mistake, else each wrong entry and its formula."""
+    if close(got, _planar(np.radians(t1), np.radians(t2), l1, l2)):
+        return "you converted the angles with np.radians: θ1 and θ2 are already in radians"
+    if close(np.abs(got), np.abs(want)):
+        return ("the numbers are right but some signs are not: d/dθ cos θ = −sin θ (so the x row is "
+                "negative sines), d/dθ sin θ = +cos θ (the y row is positive cosines)")
+    if close(got[::-1], want) or close(got[::-1], -want):
+        return "the rows are swapped: row 1 is x (the cos terms' derivatives, −sin), row 2 is y (+cos)"
+    wrong = [(name, formula, w, g) for (name, formula), w, g in
+             zip(_PLANAR_ENTRIES, want.ravel(), got.ravel(), strict=True) if not close(g, w)]
+    listed = "; ".join(f"{name} = {formula} = {w:.4g}, yours {g:.4g}" for name, formula, w, g in wrong)
+    return (f"at θ = ({t1}, {t2}) rad, l = ({l1}, {l2}) {len(wrong)} of the 4 entries are wrong: {listed} "
+            "(differentiate x = l1 cos θ1 + l2 cos(θ1+θ2) and y = l1 sin θ1 + l2 sin(θ1+θ2); "
+            "the chain rule gives d(θ1+θ2)/dθ1 = d(θ1+θ2)/dθ2 = 1)")
+
+
 def check_planar_jacobian(fn: Callable[..., Any], quiet: bool = False) -> Check:
     """``fn(theta1, theta2, l1, l2) → J`` (2 × 2): ``∂(x, y)/∂(θ1, θ2)`` of the end point
     ``x = l1 cos θ1 + l2 cos(θ1+θ2)``, ``y = l1 sin θ1 + l2 sin(θ1+θ2)``."""
@@ -46,11 +67,42 @@ def check_planar_jacobian(fn: Callable[..., Any], quiet: bool = False) -> Check:
                     raise Hint("column 1 forgets the second link: turning θ1 swings both links, "
                                "∂x/∂θ1 = −l1 sin θ1 − l2 sin(θ1+θ2)")
                 raise Hint("column 2 is right, column 1 (∂/∂θ1) is not: θ1 moves both links")
-            raise Hint(f"at θ = ({t1}, {t2}), l = ({l1}, {l2}) expected {np.round(want, 4).tolist()}, "
-                       f"got {np.round(got, 4).tolist()}")
+            raise Hint(_planar_reason(got, want, t1, t2, l1, l2))
         return "∂(x, y)/∂(θ1, θ2) at three poses and link lengths"
 
     return verdict("check_planar_jacobian", run, quiet)
+
+
+def _axis_candidates(G: np.ndarray, gba: tuple[float, float, float]) -> dict[str, list[tuple[np.ndarray, str]]]:
+    """Typical wrong formulas for each axis, with the reason each is wrong."""
+    g, b, a = gba
+    E = np.eye(3)
+    d = np.degrees
+    late = "Rz(γ) is applied last (leftmost), so it turns the axes of the angles applied before it"
+    return {
+        "a_y": [(G @ Rz(g).T @ E[1], "you used Rz(γ)ᵀ (the inverse): a_y = G·Rz(γ)·e_y"),
+                (G @ Rz(a) @ E[1], "you turned e_y by α: the rotation outside Ry in M = Rz(γ)·Ry(β)·Rx(α) "
+                                   "is Rz(γ); a_y = G·Rz(γ)·e_y"),
+                (G @ Rz(d(g)) @ E[1], "the angles are in radians: do not convert them (np.degrees?)")],
+        "a_x": [(G @ Ry(b) @ Rz(g) @ E[0], "the two outer rotations are in the wrong order: "
+                                             "a_x = G·Rz(γ)·Ry(β)·e_x (Rz leftmost, as in M)"),
+                (G @ Rz(g) @ E[0], f"you left out Ry(β): {late}, and Ry(β) too turns the axis of rx; "
+                                   "a_x = G·Rz(γ)·Ry(β)·e_x"),
+                (G @ Ry(b) @ E[0], f"you left out Rz(γ): {late}; a_x = G·Rz(γ)·Ry(β)·e_x"),
+                (G @ Rz(d(g)) @ Ry(d(b)) @ E[0], "the angles are in radians: do not convert them (np.degrees?)")],
+    }
+
+
+def _axis_reason(nm: str, got: np.ndarray, want: np.ndarray, G: np.ndarray, gba: tuple[float, float, float]) -> str:
+    """Why one Euler axis is wrong: a recognised mistake, else the rule and how far off it is."""
+    for cand, why in _axis_candidates(G, gba).get(nm, []):
+        if close(got, cand):
+            return f"your {nm} is wrong: {why}"
+    angle = np.degrees(np.arccos(np.clip(np.dot(got, want) / max(np.linalg.norm(got), 1e-300)
+                                         / np.linalg.norm(want), -1, 1)))
+    return (f"your {nm} is {angle:.1f}° away from the axis: each angle turns about its unit vector moved by G "
+            f"and by the rotations applied after it (left of it in M = Rz(γ)·Ry(β)·Rx(α)): "
+            f"a_z = G·e_z, a_y = G·Rz(γ)·e_y, a_x = G·Rz(γ)·Ry(β)·e_x")
 
 
 def check_euler_axes(fn: Callable[..., Any], quiet: bool = False) -> Check:
@@ -77,17 +129,18 @@ def check_euler_axes(fn: Callable[..., Any], quiet: bool = False) -> Check:
             for nm, (gv, wv, k) in names.items():
                 if close(gv, wv):
                     continue
-                if close(gv, R[:, k]) :
-                    raise Hint(f"your {nm} is column {k + 1} of the rotation matrix R = G·M, not the Euler axis; "
-                               f"the rotations outside it move it: a_z = G·e_z, a_y = G·Rz(γ)·e_y, "
-                               f"a_x = G·Rz(γ)·Ry(β)·e_x")
+                if close(gv, R[:, k]):
+                    raise Hint(f"your {nm} is column {k + 1} of the rotation matrix R = G·M, not the Euler "
+                               f"axis: R·e_{nm[-1]} also applies the rotations that act before "
+                               f"r{nm[-1]} (right of it in M = Rz(γ)·Ry(β)·Rx(α)), and those do not move "
+                               f"its axis; an axis carries only the rotations left of it: a_z = G·e_z, "
+                               f"a_y = G·Rz(γ)·e_y, a_x = G·Rz(γ)·Ry(β)·e_x")
                 if close(gv, G[:, k]):
                     raise Hint(f"your {nm} is G·e_{nm[-1]}: right for a_z only; the outer rotations turn the "
                                f"inner axes (a_y = G·Rz(γ)·e_y, a_x = G·Rz(γ)·Ry(β)·e_x)")
                 if close(gv, -wv):
                     raise Hint(f"your {nm} points the wrong way (sign flipped)")
-                raise Hint(f"{nm} is wrong (off by {np.linalg.norm(gv - wv):.3g}); expected the rotations "
-                           f"applied before it in matrix order, then e_{nm[-1]}")
+                raise Hint(_axis_reason(nm, gv, wv, G, (c, b, a)))
         return "a_x, a_y, a_z for three random frames G and angle triples"
 
     return verdict("check_euler_axes", run, quiet)

@@ -24,32 +24,66 @@ def _with_singular(sv: list[float], m: int, n: int, seed: int) -> np.ndarray:
     return (U * np.asarray(sv)) @ V[:m]
 
 
+_UNITS = ("tol is absolute, in the units of σ — the units of J, length per radian — so compare σ_i "
+          "with tol itself: σ_i > tol")
+
+
+def _pinv_shape_hint(J: np.ndarray, exc: Exception) -> Hint:
+    m, n = J.shape
+    return Hint(f"your matrix product failed ({type(exc).__name__}: {str(exc)[:60]}…): the shapes do not fit. With "
+                f"U, s, Vt = np.linalg.svd(J, full_matrices=False) for this {m} × {n} J, U is {m} × {m}, "
+                f"s has {m} values and Vt is {m} × {n}: Vt is Vᵀ, so V = Vt.T ({n} × {m}). (Without "
+                f"full_matrices=False, Vt is {n} × {n}.) J⁺ = V Σ⁺ Uᵀ = Vt.T @ np.diag(1/s) @ U.T")
+
+
+def _pinv_reason(got: np.ndarray, J: np.ndarray, tol: float) -> str:
+    """Why ``got`` is not ``V Σ⁺ Uᵀ``: a recognised mistake, else how far off it is."""
+    m, n = J.shape
+    U, s, Vt = np.linalg.svd(J, full_matrices=False)
+    sinv = np.where(s > tol, 1 / np.where(s > tol, s, 1), 0.0)
+    want = Vt.T @ np.diag(sinv) @ U.T
+    rel = s > tol * s.max()
+    if close(got, Vt.T @ np.diag(sinv) @ U):
+        return "you forgot the transpose: V Σ⁺ U; the pseudoinverse is V Σ⁺ Uᵀ (U.T)"
+    if not np.array_equal(rel, s > tol) and close(got, Vt.T @ np.diag(np.where(rel, 1 / s, 0.0)) @ U.T):
+        return (f"your cut-off is relative: you zeroed σ ≤ tol·σ_max = {tol * s.max():.3g} (what "
+                f"np.linalg.pinv(J, rcond=tol) does) for σ = {np.round(s, 3).tolist()}; the course's {_UNITS}")
+    if close(got, Vt.T @ np.diag(1 / s) @ U.T, rtol=1e-6):
+        return (f"you inverted every singular value, even σ = {s.min():.2g} ≤ tol = {tol:g}; "
+                "set 1/σ to 0 for σ ≤ tol")
+    if close(got, Vt.T @ np.diag(s) @ U.T):
+        return "Σ⁺ holds 1/σ_i, not σ_i"
+    if close(got, Vt.T @ np.diag(np.where(s > tol, s, 0.0)) @ U.T):
+        return "you applied the tolerance but kept σ_i; Σ⁺ holds 1/σ_i"
+    return (f"your J⁺ differs from V Σ⁺ Uᵀ by {np.abs(got - want).max():.3g} for a {m}×{n} J with singular "
+            f"values {np.round(s, 3).tolist()} and tol {tol:g} (check J·J⁺·J = J: yours is off by "
+            f"{np.abs(J @ got @ J - J).max():.3g})")
+
+
 def check_pinv(fn: Callable[..., Any], quiet: bool = False) -> Check:
-    """``fn(J, tol) → J⁺`` (``n × m``): ``V Σ⁺ Uᵀ`` with singular values ``≤ tol`` zeroed."""
+    """``fn(J, tol) → J⁺`` (``n × m``): ``V Σ⁺ Uᵀ`` with singular values ``σ ≤ tol`` zeroed.
+
+    ``tol`` is absolute (units of σ, those of ``J``); a relative cut-off ``tol · σ_max`` (numpy's
+    ``rcond``) is recognised and explained.
+    """
 
     def run() -> str:
         cases = [(_with_singular([3.0, 1.5, 0.4], 3, 7, 1), 1e-6), (_with_singular([2.0, 1e-8, 0.7], 3, 5, 2), 1e-6),
-                 (_with_singular([2.0, 0.05, 1.0], 3, 6, 3), 0.1)]
+                 (_with_singular([2.0, 0.05, 1.0], 3, 6, 3), 0.1), (_with_singular([40.0, 3.0, 1.0], 3, 6, 4), 0.5),
+                 (_with_singular([0.5, 0.2, 0.08], 3, 5, 5), 0.1)]
         for J, tol in cases:
             m, n = J.shape
-            U, s, Vt = np.linalg.svd(J, full_matrices=False)
-            want = pinv_matrix(J, tol)
-            got = array(call(fn, J.copy(), tol), (n, m), f"the {n} × {m} pseudoinverse J⁺")
-            if close(got, want):
-                continue
-            sinv = np.where(s > tol, 1 / np.where(s > tol, s, 1), 0.0)
-            if close(got, Vt.T @ np.diag(sinv) @ U):
-                raise Hint("you forgot the transpose: V Σ⁺ U; the pseudoinverse is V Σ⁺ Uᵀ (U.T)")
-            if close(got, Vt.T @ np.diag(1 / s) @ U.T, rtol=1e-6):
-                raise Hint(f"you inverted every singular value, even σ = {s.min():.2g} ≤ tol = {tol:g}; "
-                           "set 1/σ to 0 for σ ≤ tol")
-            if close(got, Vt.T @ np.diag(s) @ U.T):
-                raise Hint("Σ⁺ holds 1/σ_i, not σ_i")
-            if close(got, Vt.T @ np.diag(np.where(s > tol, s, 0.0)) @ U.T):
-                raise Hint("you applied the tolerance but kept σ_i; Σ⁺ holds 1/σ_i")
-            raise Hint(f"your J⁺ differs from V Σ⁺ Uᵀ by {np.abs(got - want).max():.3g} "
-                       f"for a {m}×{n} J with singular values {np.round(s, 3).tolist()} and tol {tol:g}")
-        return "V Σ⁺ Uᵀ on three wide Jacobians, one with a singular value below tol"
+            try:
+                raw = fn(J.copy(), tol)
+            except ValueError as exc:
+                raise _pinv_shape_hint(J, exc) from None
+            except Exception:  # noqa: BLE001 - any other error in student code becomes call()'s hint
+                raw = call(fn, J.copy(), tol)
+            got = array(raw, (n, m), f"the {n} × {m} pseudoinverse J⁺")
+            if not close(got, pinv_matrix(J, tol)):
+                raise Hint(_pinv_reason(got, J, tol))
+        return ("V Σ⁺ Uᵀ on five wide Jacobians; σ ≤ tol zeroed with tol absolute (units of J), "
+                "not relative to σ_max")
 
     return verdict("check_pinv", run, quiet)
 
