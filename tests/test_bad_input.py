@@ -191,7 +191,7 @@ BAD: dict[str, Bad] = {
                                "unknown AMC keyword ':COLOURS'"),
     "amc-no-frames": Bad("amc", lambda L: (L[: at(L, "1")], None), "no frames"),
     # ---- BVH -----------------------------------------------------------------------------------
-    "bvh-empty": Bad("bvh", lambda L: (b"\n", None), "the file is empty; expected an BVH file"),
+    "bvh-empty": Bad("bvh", lambda L: (b"\n", None), "the file is empty; expected a BVH file"),
     "bvh-binary-junk": Bad("bvh", lambda L: (b"PK\x03\x04\x14\x00\x00\x00\x08\x00", 1), "binary data (NUL byte)"),
     "bvh-not-bvh": Bad("bvh", lambda L: (b"hello world\n", 1), "expected 'HIERARCHY', got 'hello'"),
     "bvh-truncated-hierarchy": Bad("bvh", _bvh_truncated, "(truncated?)"),

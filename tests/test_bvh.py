@@ -68,7 +68,8 @@ def _rot(axis: str, deg: float) -> np.ndarray:
 
 
 def longhand_bvh_positions(path, frame: int) -> dict[str, np.ndarray]:
-    """World joint positions: local = Trans(offset)·Trans(channels)·R, R = product in channel order."""
+    """World joint positions: local = Trans(p)·R, R = product in channel order, p = the position
+    channel on each axis that has one, the OFFSET on the others (position channels replace OFFSET)."""
     lines = path.read_text().splitlines()
     txt = bvh_text(path)
     row = txt["rows"][frame]
@@ -101,7 +102,7 @@ def longhand_bvh_positions(path, frame: int) -> dict[str, np.ndarray]:
             v = row[k]
             k += 1
             if c.endswith("position"):
-                trans = trans + v * np.eye(3)["XYZ".index(c[0])]
+                trans["XYZ".index(c[0])] = v
             else:
                 R = R @ _rot(c[0], v)
         p = parent[j]

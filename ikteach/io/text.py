@@ -1,8 +1,18 @@
-"""Reading text files for the parsers: universal newlines, comments, numbers with line numbers.
+"""The one way the readers open a text file: encoding by byte-order mark, real line ends, streaming.
 
-Text is UTF-8 (a byte-order mark is skipped); a UTF-16 file with its byte-order mark is decoded
-as UTF-16; a byte that is not valid UTF-8 is read as Latin-1 (one character per byte), so a
-Latin-1 file reads as Latin-1 and line numbers never shift.
+Every reader (ASF, AMC, BVH) reads its file through :class:`TextLines`:
+
+* **encoding**: a byte-order mark picks it (UTF-8 ``EF BB BF``, UTF-16 LE ``FF FE`` / BE ``FE FF``,
+  UTF-32 LE/BE); UTF-16 without a mark is recognised by its NUL bytes in every other position.
+  Anything else is UTF-8, and a byte that is not valid UTF-8 is read as Latin-1 (old Windows
+  exports), so no file is refused for its accents;
+* **line ends**: only ``\\n``, ``\\r\\n`` and ``\\r`` end a line (``str.splitlines`` would also split
+  on ``\\x0b``, ``\\x1c``, ``\\x85``, ``\\u2028`` …, and the line numbers in error messages would no
+  longer match what an editor shows);
+* **streaming**: lines are decoded as they are read (one buffer of the file at a time), so a reader
+  keeps only what it parses, never the file's text or a list of its lines;
+* **errors** are :class:`~ikteach.errors.IKFileError` naming the file and line: a missing file, a
+  folder, an empty file, binary data (a NUL byte in text that is not UTF-16/32).
 """
 
 from __future__ import annotations
@@ -12,13 +22,21 @@ import io
 import math
 from collections.abc import Iterator
 from pathlib import Path
+from types import TracebackType
+from typing import BinaryIO
 
 from ..errors import IKFileError
 
+_BOMS = (  # UTF-32 first: its little-endian mark starts with UTF-16's
+    (codecs.BOM_UTF32_LE, "utf-32-le"), (codecs.BOM_UTF32_BE, "utf-32-be"),
+    (codecs.BOM_UTF8, "utf-8"), (codecs.BOM_UTF16_LE, "utf-16-le"), (codecs.BOM_UTF16_BE, "utf-16-be"),
+)
+_SNIFF = 4096  # bytes looked at to choose the encoding
+
 
 def _latin1_fallback(exc: UnicodeError) -> tuple[str, int]:
-    """Codec error handler: bytes that are not valid UTF-8 are read as Latin-1 characters."""
-    if not isinstance(exc, UnicodeDecodeError):  # pragma: no cover - only registered for decoding
+    """Error handler: bytes that are not UTF-8 are read as Latin-1 (every byte is a Latin-1 character)."""
+    if not isinstance(exc, UnicodeDecodeError):
         raise exc
     return exc.object[exc.start:exc.end].decode("latin-1"), exc.end
 
@@ -26,65 +44,123 @@ def _latin1_fallback(exc: UnicodeError) -> tuple[str, int]:
 codecs.register_error("ikteach-latin1", _latin1_fallback)
 
 
-def encoding_of(head: bytes) -> str:
-    """The codec for a file that starts with ``head``: ``utf-8-sig`` / ``utf-16`` after a
-    byte-order mark, else ``utf-8``."""
-    if head.startswith(codecs.BOM_UTF8):
-        return "utf-8-sig"
-    if head.startswith((codecs.BOM_UTF16_LE, codecs.BOM_UTF16_BE)):
-        return "utf-16"
-    return "utf-8"
+def article(kind: str) -> str:
+    """``"an ASF"``, ``"an AMC"``, ``"a BVH"``: the kind of file with its article."""
+    return f"{'an' if kind[:1].upper() in 'AEFHILMNORSX' else 'a'} {kind}"
 
 
-def _open(p: Path, kind: str) -> io.BufferedReader:
+def sniff_encoding(head: bytes) -> tuple[str, int]:
+    """``(codec, length of the byte-order mark)`` for a file that starts with ``head``."""
+    for bom, codec in _BOMS:
+        if head.startswith(bom):
+            return codec, len(bom)
+    pairs = len(head) // 2 * 2
+    if pairs >= 4:
+        even, odd = head[0:pairs:2], head[1:pairs:2]
+        if odd.count(0) == len(odd) and even.count(0) == 0:
+            return "utf-16-le", 0  # "H\0I\0…": UTF-16 without a mark
+        if even.count(0) == len(even) and odd.count(0) == 0:
+            return "utf-16-be", 0
+    return "utf-8", 0
+
+
+def _open_binary(p: Path, kind: str) -> BinaryIO:
     try:
-        if p.is_dir():
-            raise IsADirectoryError
         return p.open("rb")
     except FileNotFoundError:
         raise IKFileError(p, None, f"no such {kind} file") from None
     except IsADirectoryError:
-        raise IKFileError(p, None, f"is a directory, not an {kind} file") from None
+        raise IKFileError(p, None, f"is a directory, not {article(kind)} file") from None
     except OSError as exc:
         raise IKFileError(p, None, f"cannot read: {exc.strerror}") from None
 
 
+class TextLines:
+    """The lines of a text file (without their line ends), read as they are needed.
+
+    Iterating gives ``(line_number, line)``; :meth:`block` gives the next lines as a list (the
+    fast path of the motion readers). ``line`` is the number of the last line handed out, ``size``
+    the file's size in bytes (an upper bound on what the file can hold). Use it as a context
+    manager, or call :meth:`close`.
+    """
+
+    def __init__(self, path: str | Path, kind: str) -> None:
+        self.path = Path(path)
+        self.kind = kind
+        self.line = 0
+        self._content = False  # a line with something other than white space was seen
+        raw = _open_binary(self.path, kind)
+        try:
+            self.size = self.path.stat().st_size
+            head = raw.read(_SNIFF)
+            self.encoding, bom = sniff_encoding(head)
+            raw.seek(bom)
+        except OSError as exc:
+            raw.close()
+            raise IKFileError(self.path, None, f"cannot read: {exc.strerror}") from None
+        errors = "ikteach-latin1" if self.encoding == "utf-8" else "strict"
+        self._fh = io.TextIOWrapper(raw, encoding=self.encoding, errors=errors, newline=None)
+
+    def __enter__(self) -> TextLines:
+        return self
+
+    def __exit__(self, t: type[BaseException] | None, e: BaseException | None, tb: TracebackType | None) -> None:
+        self.close()
+
+    def close(self) -> None:
+        self._fh.close()
+
+    def __iter__(self) -> Iterator[tuple[int, str]]:
+        return self
+
+    def __next__(self) -> tuple[int, str]:
+        got = self.block(1)
+        if not got:
+            raise StopIteration
+        return self.line, got[0]
+
+    def block(self, n: int) -> list[str]:
+        """The next ``n`` lines at most (fewer at the end of the file; ``[]`` after it)."""
+        try:
+            lines = self._fh.readlines() if n < 0 else [s for s in (self._fh.readline() for _ in range(n)) if s]
+        except UnicodeDecodeError as exc:
+            raise IKFileError(self.path, self.line + 1, f"not valid {exc.encoding.upper()} text "
+                                                        f"({exc.reason})") from None
+        except OSError as exc:
+            raise IKFileError(self.path, self.line + 1, f"cannot read: {exc.strerror}") from None
+        out = [s[:-1] if s.endswith("\n") else s for s in lines]
+        self._check(out)
+        self.line += len(out)
+        if not out and not self._content:
+            raise IKFileError(self.path, None, f"the file is empty; expected {article(self.kind)} file")
+        return out
+
+    def _check(self, lines: list[str]) -> None:
+        """NUL bytes are binary data; note whether the file has any content yet."""
+        for k, s in enumerate(lines):
+            if "\x00" in s:
+                raise IKFileError(self.path, self.line + k + 1,
+                                  f"binary data (NUL byte): this is not {article(self.kind)} text file")
+            if not self._content and not s.isspace() and s:
+                self._content = True
+
+
 def iter_lines(path: str | Path, kind: str) -> Iterator[str]:
-    """The lines of a text file one at a time, with the rules of :func:`read_lines` (line ends,
-    encodings, errors for binary or empty files), without holding the file in memory."""
-    p = Path(path)
-    with _open(p, kind) as fh:
-        enc = encoding_of(fh.peek(4)[:4])
-        text = io.TextIOWrapper(fh, encoding=enc, errors="ikteach-latin1", newline=None)
-        blank = True
-        for ln, line in enumerate(text, start=1):
-            if "\x00" in line:
-                raise IKFileError(p, ln, f"binary data (NUL byte): this is not an {kind} text file")
-            if blank and not line.isspace():
-                blank = False
-            yield line[:-1] if line.endswith("\n") else line
-        if blank:
-            raise IKFileError(p, None, f"the file is empty; expected an {kind} file")
+    """The lines of a text file one at a time (the file is closed when the iteration ends)."""
+    with TextLines(path, kind) as t:
+        for _, s in t:
+            yield s
+
+
+def encoding_of(head: bytes) -> str:
+    """The codec for a file that starts with ``head`` (see :func:`sniff_encoding`)."""
+    return sniff_encoding(head)[0]
 
 
 def read_lines(path: str | Path, kind: str) -> list[str]:
-    """The lines of a text file (``\\n``, ``\\r\\n`` or ``\\r``); a clear error for binary or empty files."""
-    p = Path(path)
-    with _open(p, kind) as fh:
-        data = fh.read()
-    enc = encoding_of(data[:4])
-    if enc != "utf-16" and b"\x00" in data:
-        line = data[: data.index(b"\x00")].count(b"\n") + 1
-        raise IKFileError(p, line, f"binary data (NUL byte): this is not an {kind} text file")
-    text = data.decode(enc, errors="ikteach-latin1")
-    if not text.strip():
-        raise IKFileError(p, None, f"the file is empty; expected an {kind} file")
-    # Only \n, \r\n and \r end a line (str.splitlines would also split on \x0b, \x1c, \x85, \u2028 …,
-    # and the line numbers in error messages would no longer match what an editor shows).
-    lines = text.replace("\r\n", "\n").replace("\r", "\n").split("\n")
-    if lines[-1] == "":
-        lines.pop()
-    return lines
+    """All lines of a text file (small files: ASF skeletons, tests); same checks as :class:`TextLines`."""
+    with TextLines(path, kind) as t:
+        return [s for _, s in t]
 
 
 def strip_comment(line: str) -> str:
@@ -105,7 +181,8 @@ def number(tok: str, path: str | Path, line: int, what: str) -> float:
 
 
 def finite(tok: str, path: str | Path, line: int, what: str) -> float:
+    """:func:`number`, refusing ``inf`` and values too large for a double (``1e400``)."""
     v = number(tok, path, line, what)
     if math.isinf(v):
-        raise IKFileError(path, line, f"infinite value {tok!r} in {what}")
+        raise IKFileError(path, line, f"infinite value {tok!r} in {what} (too large for a 64-bit float?)")
     return v
