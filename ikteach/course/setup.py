@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
+from ..errors import ParameterError
 from ..io.amc import load_amc
 from ..io.asf import load_asf
 from ..io.bundled import default_paths, load_default
@@ -23,6 +24,7 @@ from ..io.bvh import load_bvh
 from ..kinematics.chain import Chain, default_chain_bones
 from ..kinematics.fk import forward_kinematics
 from ..model.skeleton import Motion, Pose, Skeleton
+from .paths import course_file
 
 HOMEWORK_TARGET = (-0.0692501, 3.85358, -1.63441)
 
@@ -70,22 +72,55 @@ def reachable_target(sk: Skeleton, pose: Pose, start: str, end: str, seed: int =
     return forward_kinematics(sk, th).end_of(end).copy()
 
 
-def course_setup() -> CourseSetup:
-    """Read the ``IKTEACH_*`` environment variables (or use the bundled humanoid)."""
-    asf = os.environ.get("IKTEACH_ASF")
-    amc = os.environ.get("IKTEACH_AMC")
-    scale = float(os.environ.get("IKTEACH_SCALE", "1") or 1)
-    if asf:
-        if asf.lower().endswith(".bvh"):
-            sk, motion = load_bvh(asf, scale=scale)
-            amc = None
-        else:
-            sk = load_asf(asf, scale=scale)
-            motion = load_amc(amc, sk) if amc else Motion(sk, np.zeros((1, sk.n_dof)))
-    else:
+def _env_number(var: str, default: float) -> float:
+    """The number in the variable ``var`` (``default`` when unset or empty)."""
+    text = os.environ.get(var, "")
+    if not text.strip():
+        return default
+    try:
+        return float(text)
+    except ValueError:
+        raise ParameterError(f"{var} must be a number, got {text!r}") from None
+
+
+def _env_target(text: str) -> NDArray[np.float64]:
+    """``IKTEACH_TARGET="x y z"`` (commas allowed) as a 3-vector."""
+    try:
+        target = np.array([float(v) for v in text.replace(",", " ").split()])
+    except ValueError:
+        target = np.zeros(0)
+    if target.shape != (3,):
+        raise ParameterError(f"IKTEACH_TARGET must be three numbers 'x y z', got {text!r}")
+    return target
+
+
+def _load(asf: str | None, amc: str | None, scale: float) -> tuple[Skeleton, Motion, str, str | None]:
+    """The class's skeleton and motion, and the absolute paths they came from."""
+    if not asf:
         sk, motion = load_default(scale=scale)
-        asf, amc = (str(p) for p in default_paths())
-    frame = int(os.environ.get("IKTEACH_FRAME", "0") or 0)
+        asf_path, amc_path = (str(p) for p in default_paths())
+        return sk, motion, asf_path, amc_path
+    asf_file = course_file(asf, "IKTEACH_ASF", "skeleton file")
+    if asf_file.suffix.lower() == ".bvh":
+        sk, motion = load_bvh(asf_file, scale=scale)
+        return sk, motion, str(asf_file), None
+    sk = load_asf(asf_file, scale=scale)
+    if not amc:
+        return sk, Motion(sk, np.zeros((1, sk.n_dof))), str(asf_file), None
+    amc_file = course_file(amc, "IKTEACH_AMC", "AMC motion file")
+    return sk, load_amc(amc_file, sk), str(asf_file), str(amc_file)
+
+
+def course_setup() -> CourseSetup:
+    """Read the ``IKTEACH_*`` environment variables (or use the bundled humanoid).
+
+    A relative ``IKTEACH_ASF`` / ``IKTEACH_AMC`` is taken from the folder Jupyter was started in
+    (then the working folder and the repository; :func:`ikteach.course.paths.course_file`), so the
+    command printed in the notebooks works when pasted at the repository root.
+    """
+    scale = _env_number("IKTEACH_SCALE", 1.0)
+    sk, motion, asf, amc = _load(os.environ.get("IKTEACH_ASF"), os.environ.get("IKTEACH_AMC"), scale)
+    frame = int(_env_number("IKTEACH_FRAME", 0))
     pose = motion.pose(min(frame, motion.n_frames - 1))
     start, end = default_bones(sk)
     start = os.environ.get("IKTEACH_START") or start
@@ -96,11 +131,9 @@ def course_setup() -> CourseSetup:
                 and (start, end) == ("lowerback", "rfingers"))
     env_t = os.environ.get("IKTEACH_TARGET")
     if env_t:
-        target = np.array([float(v) for v in env_t.replace(",", " ").split()])
-        if target.shape != (3,):
-            raise ValueError(f"IKTEACH_TARGET must be three numbers 'x y z', got {env_t!r}")
+        target = _env_target(env_t)
     elif homework:
         target = np.array(HOMEWORK_TARGET)
     else:
         target = reachable_target(sk, pose, start, end)
-    return CourseSetup(sk, motion, pose, start, end, target, scale, str(asf), amc, homework)
+    return CourseSetup(sk, motion, pose, start, end, target, scale, asf, amc, homework)
