@@ -100,6 +100,7 @@ html_theme = "sphinx_book_theme"
 html_title = "ikteach: inverse kinematics, step by step"
 html_static_path = ["_static"]
 html_css_files = ["ikteach.css"]
+html_js_files = ["ikteach.js"]
 html_theme_options = {
     "show_toc_level": 2,
     "use_download_button": True,

@@ -1,0 +1,63 @@
+/* ikteach site: two fixes on top of sphinx-book-theme.
+ *
+ * 1. The ☰ (site navigation) and "contents" buttons of the article header.
+ *    pydata-sphinx-theme and sphinx-book-theme attach their sidebar handlers to the *first*
+ *    `.primary-toggle` / `.secondary-toggle` of the page, which is the navbar's copy that
+ *    sphinx-book-theme hides; the visible buttons in the article header got no handler and did
+ *    nothing at any width. Each visible copy forwards its click to the first one, so the themes'
+ *    own code runs: on a wide screen the sidebar collapses or comes back, on a narrow one it
+ *    opens as a dialog.
+ *
+ * 2. Display maths wider than the column. MathJax 3 does not break lines, and the theme lets a
+ *    wide formula scroll sideways (on a phone most of it is out of sight). Each display formula
+ *    that does not fit is typeset smaller until it does (down to MIN_SCALE of the text size;
+ *    below that it scrolls), again whenever the window changes size.
+ */
+(() => {
+  const MIN_SCALE = 0.6;
+
+  const forwardToggles = () => {
+    for (const kind of ["primary", "secondary"]) {
+      const [first, ...others] = document.querySelectorAll(`.${kind}-toggle`);
+      for (const button of others) {
+        button.addEventListener("click", (event) => {
+          event.preventDefault();
+          event.stopPropagation();
+          first.click();
+        });
+      }
+    }
+  };
+
+  const fitDisplayMaths = () => {
+    for (const box of document.querySelectorAll("div.math mjx-container[display='true']")) {
+      box.style.fontSize = "";
+      const scale = box.clientWidth / box.scrollWidth;
+      if (scale < 1) {
+        box.style.fontSize = `${Math.max(MIN_SCALE * 100, Math.floor(scale * 98)) / 100}em`;
+      }
+    }
+    document.documentElement.dataset.ikteachMathsFitted = "yes";
+  };
+
+  const whenTypeset = () => {
+    const mj = window.MathJax;
+    if (mj && mj.startup && mj.startup.promise) {
+      mj.startup.promise.then(fitDisplayMaths);
+    } else if (document.querySelector("div.math")) {
+      setTimeout(whenTypeset, 100);
+    }
+  };
+
+  let resizeTimer = 0;
+  window.addEventListener("resize", () => {
+    clearTimeout(resizeTimer);
+    resizeTimer = setTimeout(fitDisplayMaths, 100);
+  });
+  if (document.readyState === "loading") {
+    document.addEventListener("DOMContentLoaded", () => { forwardToggles(); whenTypeset(); });
+  } else {
+    forwardToggles();
+    whenTypeset();
+  }
+})();
