@@ -29,7 +29,7 @@ from typing import Any
 
 import numpy as np
 
-from .errors import IKTeachError
+from .errors import IKTeachError, InputError
 from .io.amc import load_amc
 from .io.asf import load_asf
 from .io.bundled import default_paths, load_default
@@ -78,16 +78,16 @@ def load_inputs(file: str | None, amc: str | None = None, scale: float = 1.0) ->
         file = str(asf_path)
     kind = file_kind(file)
     if kind == "amc":
-        raise ValueError(f"{file}: an AMC file needs its skeleton; give the ASF first (e.g. 'ikteach fk SKEL.asf "
+        raise InputError(f"{file}: an AMC file needs its skeleton; give the ASF first (e.g. 'ikteach fk SKEL.asf "
                          f"{Path(file).name}')")
     if kind == "bvh":
         if amc is not None:
-            raise ValueError(f"{file}: a BVH file holds its own motion; an AMC file cannot be added to it")
+            raise InputError(f"{file}: a BVH file holds its own motion; an AMC file cannot be added to it")
         sk, motion = load_bvh(file, scale=scale)
         return Loaded(sk, motion, str(file), None, "bvh")
     sk = load_asf(file, scale=scale)
-    motion = load_amc(amc, sk) if amc is not None else None
-    return Loaded(sk, motion, str(file), None if amc is None else str(amc), "asf")
+    clip: Motion | None = load_amc(amc, sk) if amc is not None else None
+    return Loaded(sk, clip, str(file), None if amc is None else str(amc), "asf")
 
 
 def frame_index(motion: Motion, number: int | None) -> int:
@@ -98,7 +98,7 @@ def frame_index(motion: Motion, number: int | None) -> int:
     hits = np.flatnonzero(motion.frame_numbers == number)
     if len(hits) == 0:
         lo, hi = int(motion.frame_numbers[0]), int(motion.frame_numbers[-1])
-        raise ValueError(f"frame {number} is not in the motion (its frames are numbered {lo}..{hi})")
+        raise InputError(f"frame {number} is not in the motion (its frames are numbered {lo}..{hi})")
     return int(hits[0])
 
 
@@ -108,7 +108,7 @@ def start_pose(ld: Loaded, number: int | None) -> tuple[Pose, int | None]:
     motion = ld.motion
     if motion is None:
         if number is not None:
-            raise ValueError("--frame needs a motion (an AMC file with the ASF, or a BVH file)")
+            raise InputError("--frame needs a motion (an AMC file with the ASF, or a BVH file)")
         return ld.skeleton.rest_pose(), None
     i = frame_index(motion, number)
     assert motion.frame_numbers is not None
@@ -289,12 +289,12 @@ def _check_out(out: str) -> Path:
 
     path = Path(out)
     if path.suffix.lower() not in ANIMATION_SUFFIXES:
-        raise ValueError(f"--out {out}: choose a .gif, .html or .mp4 file")
+        raise InputError(f"--out {out}: choose a .gif, .html or .mp4 file")
     if path.suffix.lower() == ".mp4" and not ffmpeg_available():
-        raise ValueError(f"--out {out}: MP4 needs the ffmpeg program, which was not found on PATH; "
+        raise InputError(f"--out {out}: MP4 needs the ffmpeg program, which was not found on PATH; "
                          "install ffmpeg or write a .gif or .html instead")
     if not path.parent.exists():
-        raise ValueError(f"--out {out}: the folder {path.parent} does not exist")
+        raise InputError(f"--out {out}: the folder {path.parent} does not exist")
     return path
 
 
@@ -321,7 +321,7 @@ def _cmd_reach(args: argparse.Namespace) -> int:
 
     out = _check_out(args.out)
     if args.max_frames < 2:
-        raise ValueError("--max-frames must be at least 2")
+        raise InputError("--max-frames must be at least 2")
     ld = load_inputs(args.file, args.amc, args.scale)
     sk = ld.skeleton
     pose, _ = start_pose(ld, args.frame)
@@ -400,10 +400,10 @@ def _cmd_play(args: argparse.Namespace) -> int:
 
     out = _check_out(args.out)
     if args.skip < 1:
-        raise ValueError(f"--skip must be a positive integer, got {args.skip}")
+        raise InputError(f"--skip must be a positive integer, got {args.skip}")
     ld = load_inputs(args.file, args.amc, args.scale)
     if ld.motion is None:
-        raise ValueError(f"{ld.file}: play needs a motion: give the AMC file after the ASF")
+        raise InputError(f"{ld.file}: play needs a motion: give the AMC file after the ASF")
     interval = None if args.fps is None else 1000.0 / args.fps
     anim = animate_motion(ld.skeleton, ld.motion, skip=args.skip, interval=interval)
     save_animation(anim, out)
