@@ -62,6 +62,7 @@ if TYPE_CHECKING:  # drawing and widgets load matplotlib / ipywidgets only when 
     from .viz.animate import animate_motion, animate_solve, save_animation, to_html
     from .viz.draw import SkeletonArtist, length_unit, new_figure
     from .viz.plots import plot_damping_sweep, plot_error_curves, plot_joint_trajectories, plot_step_sweep
+    from .viz.style import lecture_style, smallest_text_px
     from .viz.widgets import ReachPanel
 
 _LAZY = {
@@ -76,6 +77,8 @@ _LAZY = {
     "plot_error_curves": "viz.plots",
     "plot_joint_trajectories": "viz.plots",
     "plot_step_sweep": "viz.plots",
+    "lecture_style": "viz.style",
+    "smallest_text_px": "viz.style",
     "ReachPanel": "viz.widgets",
 }
 
@@ -144,6 +147,7 @@ __all__ = [
     "forward_kinematics",
     "hold_motion",
     "jacobian",
+    "lecture_style",
     "length_unit",
     "load_amc",
     "load_asf",
@@ -170,6 +174,7 @@ __all__ = [
     "save_bvh",
     "serial_chain",
     "singular_values",
+    "smallest_text_px",
     "smoothstep",
     "solve",
     "solve_batch",

@@ -21,12 +21,14 @@ from typing import Any
 import matplotlib as mpl
 import numpy as np
 from matplotlib.animation import FFMpegWriter, FuncAnimation, HTMLWriter, PillowWriter
-from numpy.typing import NDArray
+from matplotlib.figure import Figure
+from numpy.typing import ArrayLike, NDArray
 
-from ..errors import IKTeachError
+from ..errors import IKTeachError, ParameterError
 from ..kinematics.fk import forward_kinematics
 from ..model.skeleton import Motion, Skeleton
 from .draw import SkeletonArtist, length_unit, new_figure
+from .style import DPI, MIN_FONT, PALETTE
 
 __all__ = ["animate_solve", "animate_motion", "to_html", "save_animation", "ffmpeg_available", "frame_count"]
 
@@ -43,7 +45,8 @@ class SkeletonAnimation(FuncAnimation):
     def _post_draw(self, framedata: Any, blit: bool) -> None:
         from matplotlib.backends.backend_agg import FigureCanvasAgg
 
-        if type(self._fig.canvas) is FigureCanvasAgg and not blit:
+        fig = self._fig  # type: ignore[attr-defined]  # Animation._fig: not in matplotlib's stubs
+        if type(fig.canvas) is FigureCanvasAgg and not blit:
             return
         super()._post_draw(framedata, blit)  # type: ignore[misc]
 
@@ -91,6 +94,36 @@ def _bounds(sk: Skeleton, thetas: NDArray[np.float64], extra: NDArray[np.float64
     return lo, hi
 
 
+def _text_pt(dpi: float) -> float:
+    """Points for animation text that are as many pixels high as ``MIN_FONT`` points at ``DPI``."""
+    return MIN_FONT * DPI / dpi
+
+
+def _size(figsize: tuple[float, float] | None, px: tuple[float, float], dpi: float) -> tuple[float, float]:
+    """``figsize``, or the inches that make ``px`` pixels at ``dpi`` (the same frame at any dpi)."""
+    return figsize if figsize is not None else (px[0] / dpi, px[1] / dpi)
+
+
+def _error_axes(ax2: Any, errs: NDArray[np.float64], method: str, reason: str, iterations: int, unit: str,
+                pt: float) -> Any:
+    """The ``|e_k|`` curve with its moving marker; log ticks at 1, 2, 5 × 10^k, unlabelled minors."""
+    from matplotlib.ticker import LogFormatterSciNotation, LogLocator, NullFormatter
+
+    y = np.where(errs > 0, errs, np.finfo(float).tiny)
+    ax2.semilogy(np.arange(len(errs)), y, color=PALETTE[0], lw=1.6, label=f"|e| ({method})")
+    (marker,) = ax2.semilogy([0], [y[0]], "o", color=PALETTE[3], ms=7, label="this frame")
+    ax2.yaxis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0), numticks=12))
+    ax2.yaxis.set_major_formatter(LogFormatterSciNotation(labelOnlyBase=False))
+    ax2.yaxis.set_minor_formatter(NullFormatter())
+    ax2.set_xlabel("iteration k", fontsize=pt)
+    ax2.set_ylabel(f"error |t − x| ({unit})", fontsize=pt)
+    ax2.set_title(f"{reason}, {iterations} iterations", fontsize=pt)
+    ax2.grid(True, alpha=0.3)
+    ax2.legend(fontsize=pt, loc="best")
+    ax2.tick_params(labelsize=pt)
+    return marker
+
+
 def animate_solve(result: Any, *, error_curve: bool = True, max_frames: int | None = None,
                   interval: float = 120.0, figsize: tuple[float, float] | None = None, dpi: float = 80,
                   show_error: bool = True, names: bool = False, repeat: bool = True,
@@ -101,11 +134,13 @@ def animate_solve(result: Any, *, error_curve: bool = True, max_frames: int | No
     per recorded pose (``iterations + 1``), or ``max_frames`` evenly spread ones (first and last
     kept). ``error_curve`` adds ``|e_k|`` on a log axis with a moving marker (drawn once and reused
     as a picture, ``freeze=True``, which makes frames ~4x cheaper). ``interval`` in ms; ``dpi`` is
-    the resolution of every saved frame.
+    the resolution of every saved frame. The frame is 720 × 360 px (480 × 480 without the curve)
+    unless ``figsize`` (inches) says otherwise, and its text as high as 10 pt at 100 dpi at any
+    ``dpi``.
     """
     hist = result.history
     if hist.poses is None:
-        raise ValueError("this result has no recorded poses: solve with record_poses=True")
+        raise ParameterError("this result has no recorded poses: solve with record_poses=True")
     poses = np.asarray(hist.poses, dtype=float)
     errs = np.asarray(hist.error, dtype=float)
     chain = result.chain
@@ -113,28 +148,20 @@ def animate_solve(result: Any, *, error_curve: bool = True, max_frames: int | No
     target = np.asarray(result.target, dtype=float).reshape(-1, 3)
     idx = _frame_indices(len(poses), max_frames)
     unit = length_unit(sk)
-    fig = new_figure(figsize or ((8.0, 4.0) if error_curve else (5.0, 5.0)), dpi, pyplot=False)
-    if error_curve:
-        ax3 = fig.add_axes((0.0, 0.0, 0.5, 1.0), projection="3d")
-        ax2 = fig.add_axes((0.6, 0.14, 0.37, 0.72))
-    else:
-        ax3 = fig.add_subplot(projection="3d")
-        ax2 = None
+    pt = _text_pt(dpi)
+    fig = new_figure(_size(figsize, (720, 360) if error_curve else (480, 480), dpi), dpi, pyplot=False)
+    ax3 = fig.add_axes((0.0, 0.0, 0.5, 1.0) if error_curve else (0.0, 0.0, 1.0, 1.0), projection="3d")
     art = SkeletonArtist(sk, poses[0], ax=ax3, chain=chain, target=target, lean=True, names=names,
                          bounds=_bounds(sk, poses[idx], target), **artist_kw)
+    art.title.set_fontsize(pt)
     art.show_error(show_error)
     head = title or f"{result.method}: {chain.start} → {', '.join(chain.ends)}"
     marker = None
-    if ax2 is not None:
-        y = np.where(errs > 0, errs, np.finfo(float).tiny)
-        ax2.semilogy(np.arange(len(errs)), y, color="C0", lw=1.4, label=f"|e| ({result.method})")
-        (marker,) = ax2.semilogy([0], [y[0]], "o", color="C3", ms=6, label="this frame")
-        ax2.set_xlabel("iteration k")
-        ax2.set_ylabel(f"error |t − x| ({unit})")
-        ax2.set_title(f"{result.reason}, {result.iterations} iterations", fontsize=9)
-        ax2.grid(True, alpha=0.3)
-        ax2.legend(fontsize=7, loc="upper right")
-        ax2.tick_params(labelsize=7)
+    if error_curve:
+        ax2 = fig.add_axes((0.64, 0.17, 0.34, 0.7))
+        marker = _error_axes(ax2, errs, result.method, result.reason, result.iterations, unit, pt)
+        if freeze:
+            _freeze_axes(fig, ax2, [marker])
 
     def frame(j: int) -> list[Any]:
         k = int(idx[j])
@@ -143,50 +170,74 @@ def animate_solve(result: Any, *, error_curve: bool = True, max_frames: int | No
             marker.set_data([k], [max(errs[k], np.finfo(float).tiny)])
         return []
 
-    if ax2 is not None and marker is not None and freeze:
-        _freeze_axes(fig, ax2, [marker])
+    return _animation(fig, frame, len(idx), interval, repeat, art)
+
+
+def _animation(fig: Figure, frame: Callable[[int], list[Any]], n: int, interval: float, repeat: bool,
+               art: SkeletonArtist) -> FuncAnimation:
     frame(0)
-    anim = SkeletonAnimation(fig, frame, frames=len(idx), interval=interval, repeat=repeat, blit=False,
-                         cache_frame_data=False)
+    anim = SkeletonAnimation(fig, frame, frames=n, interval=interval, repeat=repeat, blit=False,
+                             cache_frame_data=False)
     anim.artist = art  # type: ignore[attr-defined]
-    anim.n_frames = len(idx)  # type: ignore[attr-defined]
+    anim.n_frames = n  # type: ignore[attr-defined]
     return anim
 
 
+def _frame_targets(target: ArrayLike | None, n_frames: int) -> NDArray[np.float64] | None:
+    """Targets per clip frame, ``(n_frames, k, 3)``, from one point, ``(k, 3)`` or per frame."""
+    if target is None:
+        return None
+    t = np.asarray(target, dtype=float)
+    if t.shape[-1:] == (3,) and (t.ndim == 1 or (t.ndim == 2 and t.shape[0] != n_frames)):
+        t = np.broadcast_to(t.reshape(-1, 3), (n_frames, t.size // 3, 3))
+    elif t.ndim == 2:
+        t = t[:, None, :]
+    if t.ndim != 3 or t.shape[0] != n_frames or t.shape[-1] != 3:
+        raise ParameterError(f"target: (3,), (k, 3) or one row per clip frame ({n_frames}, 3); got {t.shape}")
+    return t
+
+
 def animate_motion(sk: Skeleton, motion: Motion, *, skip: int = 1, start: int = 0, stop: int | None = None,
-                   chain: Any = None, interval: float | None = None, figsize: tuple[float, float] = (5.0, 5.0),
-                   dpi: float = 80, names: bool = False, repeat: bool = True, title: str | None = None,
-                   **artist_kw: Any) -> FuncAnimation:
+                   chain: Any = None, target: ArrayLike | None = None, interval: float | None = None,
+                   figsize: tuple[float, float] | None = None, dpi: float = 80, names: bool = False,
+                   repeat: bool = True, title: str | None = None, **artist_kw: Any) -> FuncAnimation:
     """A motion clip, every ``skip``-th frame from ``start`` to ``stop`` (exclusive; 0-based).
 
-    ``interval`` defaults to real time: ``1000 · frame_time · skip`` ms. The camera frames the
-    whole clip and stays still; the floor grid is at the clip's lowest point.
+    ``target``: a goal to draw, fixed (``(3,)``) or moving (one row per frame of the whole clip,
+    ``(n_frames, 3)``), with the error vector from the chain's end to it. ``interval`` defaults to
+    real time: ``1000 · frame_time · skip`` ms. The camera frames the whole clip (and its goals)
+    and stays still; the floor grid is at the clip's lowest point. The frame is 480 × 480 px
+    unless ``figsize`` says otherwise.
     """
     if not (isinstance(skip, (int, np.integer)) and skip >= 1):
-        raise ValueError(f"skip must be a positive integer, got {skip!r}")
+        raise ParameterError(f"skip must be a positive integer, got {skip!r}")
     frames = np.arange(motion.n_frames)[start:stop:skip]
     if len(frames) == 0:
-        raise ValueError(f"no frames selected (clip has {motion.n_frames}, start={start}, stop={stop}, skip={skip})")
+        raise ParameterError(
+            f"no frames selected (clip has {motion.n_frames}, start={start}, stop={stop}, skip={skip})")
     th = np.asarray(motion.frames, dtype=float)
-    fig = new_figure(figsize, dpi, pyplot=False)
+    goals = _frame_targets(target, motion.n_frames)
+    fig = new_figure(_size(figsize, (480, 480), dpi), dpi, pyplot=False)
     ax3 = fig.add_subplot(projection="3d")
+    extra = None if goals is None else goals[frames].reshape(-1, 3)
     art = SkeletonArtist(sk, th[frames[0]], ax=ax3, chain=chain, lean=True, names=names,
-                         bounds=_bounds(sk, th[frames]), **artist_kw)
+                         target=None if goals is None else goals[frames[0]],
+                         bounds=_bounds(sk, th[frames], extra), **artist_kw)
+    art.title.set_fontsize(_text_pt(dpi))
+    if goals is not None:
+        art.show_error(True)
+        art.legend(fontsize=_text_pt(dpi), loc="lower left")
     nums = np.asarray(motion.frame_numbers)
     head = title or (Path(motion.source).name if motion.source else sk.name)
 
     def frame(j: int) -> list[Any]:
         i = int(frames[j])
-        art.update(th[i], title=f"{head}\nframe {int(nums[i])}, t = {i * motion.frame_time:.2f} s")
+        art.update(th[i], None if goals is None else goals[i],
+                   title=f"{head}\nframe {int(nums[i])}, t = {i * motion.frame_time:.2f} s")
         return []
 
-    frame(0)
     iv = interval if interval is not None else 1000.0 * motion.frame_time * skip
-    anim = SkeletonAnimation(fig, frame, frames=len(frames), interval=iv, repeat=repeat, blit=False,
-                         cache_frame_data=False)
-    anim.artist = art  # type: ignore[attr-defined]
-    anim.n_frames = len(frames)  # type: ignore[attr-defined]
-    return anim
+    return _animation(fig, frame, len(frames), iv, repeat, art)
 
 
 def frame_count(anim: FuncAnimation) -> int:
@@ -194,7 +245,7 @@ def frame_count(anim: FuncAnimation) -> int:
     n = getattr(anim, "n_frames", None)
     if n is not None:
         return int(n)
-    return int(anim._save_count or 0)  # pragma: no cover
+    return int(anim._save_count or 0)  # type: ignore[attr-defined]  # pragma: no cover - not in the stubs
 
 
 def _progress(anim: FuncAnimation, progress: bool | None, desc: str) -> tuple[Callable[[int, int], None] | None,
@@ -204,7 +255,7 @@ def _progress(anim: FuncAnimation, progress: bool | None, desc: str) -> tuple[Ca
         progress = n > PROGRESS_MIN_FRAMES
     if not progress:
         return None, None
-    from tqdm.auto import tqdm
+    from tqdm.auto import tqdm  # type: ignore[import-untyped]  # tqdm ships no type hints
 
     bar = tqdm(total=n, desc=desc, unit="frame", leave=False)
 
@@ -233,7 +284,8 @@ def to_html(anim: FuncAnimation, *, progress: bool | None = None, fps: float | N
     try:
         with tempfile.TemporaryDirectory() as tmp, mpl.rc_context({"animation.embed_limit": 2.0**12}):
             path = Path(tmp, "anim.html")
-            writer = HTMLWriter(fps=fps, embed_frames=True, default_mode=default_mode)
+            writer = HTMLWriter(fps=fps,  # type: ignore[arg-type]  # stubs: int; any number works
+                                embed_frames=True, default_mode=default_mode)
             anim.save(str(path), writer=writer, progress_callback=cb)
             html = path.read_text()
     finally:
@@ -268,14 +320,15 @@ def save_animation(anim: FuncAnimation, path: str | Path, *, fps: float | None =
                        f"{out.stem}</title></head>\n<body>\n{body}\n</body></html>\n", encoding="utf-8")
         return out
     if suffix == ".gif":
-        writer: Any = PillowWriter(fps=fps)
+        writer: Any = PillowWriter(fps=fps)  # type: ignore[arg-type]  # stubs: int; any number works
     elif suffix == ".mp4":
         if not ffmpeg_available():
             raise IKTeachError(
                 f"cannot write {out.name}: MP4 needs the ffmpeg program, which was not found on PATH "
                 "(or in matplotlib's rcParams['animation.ffmpeg_path']). Install ffmpeg "
                 "(e.g. apt-get install ffmpeg, conda install ffmpeg), or save as .gif or .html instead.")
-        writer = FFMpegWriter(fps=fps, codec="libx264", extra_args=["-pix_fmt", "yuv420p"])
+        writer = FFMpegWriter(fps=fps, codec="libx264",  # type: ignore[arg-type]  # stubs: int
+                              extra_args=["-pix_fmt", "yuv420p"])
     else:
         raise IKTeachError(f"cannot write {out.name}: choose a .gif, .mp4 or .html file")
     cb, bar = _progress(anim, progress, f"writing {out.name}")

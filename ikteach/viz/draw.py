@@ -26,6 +26,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..kinematics.fk import FKResult, forward_kinematics
 from ..model.skeleton import Motion, Pose, Skeleton
+from .style import DPI, LABEL, LEGEND, MIN_FONT, TICK, TITLE
 
 __all__ = ["SkeletonArtist", "chain_bones", "length_unit", "new_figure", "manipulability_ellipsoid"]
 
@@ -110,12 +111,12 @@ def _chain_info(sk: Skeleton, chain: Any) -> tuple[list[str], str | None]:
 
 def _chain_dof_bones(sk: Skeleton, chain: Any, n_cols: int) -> NDArray[np.intp]:
     """Bone index of every Jacobian column of ``chain`` (its pivot is that bone's start)."""
-    for attr in ("dof_index", "dofs", "dof_indices", "theta_index"):
+    for attr in ("dof", "dof_index", "dofs", "dof_indices", "theta_index"):
         idx = getattr(chain, attr, None)
         if idx is not None and not callable(idx):
             idx = np.asarray(idx, dtype=np.intp)
             if idx.shape == (n_cols,):
-                return sk.dof_bone[idx]
+                return np.asarray(sk.dof_bone[idx], dtype=np.intp)
     names = getattr(chain, "dof_names", None)
     if names is not None and len(names) == n_cols:
         return np.array([sk.index(b) for b, _ in names], dtype=np.intp)
@@ -211,7 +212,7 @@ class SkeletonArtist:
                  chain: Any = None, target: ArrayLike | None = None, lean: bool = False, names: bool = False,
                  ground: bool = True, bounds: tuple[ArrayLike, ArrayLike] | None = None,
                  elev: float = 12.0, azim: float = -60.0, title: str | None = None,
-                 figsize: tuple[float, float] = (6.4, 4.8), dpi: float = 100, pyplot: bool = True,
+                 figsize: tuple[float, float] = (6.4, 4.8), dpi: float = DPI, pyplot: bool = True,
                  linewidth: float = 2.0) -> None:
         self.sk = sk
         self.lean = lean
@@ -230,51 +231,61 @@ class SkeletonArtist:
         self._jac: dict[str, Any] | None = None
         self._ell: dict[str, Any] | None = None
         self._texts: list[Any] = []
+        self._text_bones: list[int] = []
         self.fk: FKResult = forward_kinematics(sk, self.theta)
         self._connector_idx = self._connectors()
-        nan3 = (np.array([np.nan]), np.array([np.nan]), np.array([np.nan]))
-        self.lines: dict[str, Any] = {}
-        L = self.lines
-        (L["ground"],) = ax.plot(*nan3, color=COLORS["ground"], lw=0.6, zorder=0)
-        (L["connectors"],) = ax.plot(*nan3, color=COLORS["connectors"], lw=1.0, ls=(0, (2, 2)), zorder=1)
-        (L["bones"],) = ax.plot(*nan3, color=COLORS["bones"], lw=linewidth, solid_capstyle="round", zorder=2,
-                                label="skeleton")
-        (L["chain"],) = ax.plot(*nan3, color=COLORS["chain"], lw=linewidth * 1.6, solid_capstyle="round",
-                                zorder=3, label="chain")
-        (L["pivots"],) = ax.plot(*nan3, ls="none", marker="o", ms=3.5, color=COLORS["pivots"], zorder=4)
-        (L["jacobian"],) = ax.plot(*nan3, color=COLORS["jacobian"], lw=1.2, zorder=5, label="Jacobian columns")
-        (L["ellipsoid"],) = ax.plot(*nan3, color=COLORS["ellipsoid"], lw=0.9, zorder=5,
-                                    label="manipulability ellipsoid")
-        (L["error"],) = ax.plot(*nan3, color=COLORS["error"], lw=1.2, ls="--", zorder=6, label="error t − e")
-        (L["end"],) = ax.plot(*nan3, ls="none", marker="o", ms=6, color=COLORS["end"], zorder=7, label="end point e")
-        (L["target"],) = ax.plot(*nan3, ls="none", marker="X", ms=9, mec="white", mew=0.6,
-                                 color=COLORS["target"], zorder=8, label="target t")
-        for k in ("jacobian", "ellipsoid", "error"):
-            L[k].set_visible(False)
+        self.lines: dict[str, Any] = self._make_lines(ax, linewidth)
         self._ground = ground
         self._unit = length_unit(sk)
         self._bounds: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None
-        if lean:
-            ax.set_axis_off()
-            self.fig.subplots_adjust(left=0, right=1, bottom=0, top=1)
-        else:
-            u = self._unit
-            ax.set_xlabel(f"x ({u})")
-            ax.set_ylabel(f"y, up ({u})")
-            ax.set_zlabel(f"z ({u})")
-            from matplotlib.ticker import MaxNLocator
-
-            for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
-                axis.set_major_locator(MaxNLocator(5))
-                axis.label.set_size(9)
-            ax.tick_params(labelsize=7)
-        self.title = ax.set_title(title if title is not None else ("" if lean else sk.name),
-                                  fontsize=10 if not lean else 9, y=0.97 if lean else 1.0)
+        self._decorate(title)
         self._apply_chain()
         self.frame(bounds)
         self._move()
         if names:
             self.show_names(True)
+
+    @staticmethod
+    def _make_lines(ax: Any, linewidth: float) -> dict[str, Any]:
+        """One ``Line3D`` per kind of mark, empty (NaN) until :meth:`_move` fills it."""
+        nan3 = (np.array([np.nan]), np.array([np.nan]), np.array([np.nan]))
+        style: dict[str, dict[str, Any]] = {
+            "ground": {"lw": 0.6, "zorder": 0},
+            "connectors": {"lw": 1.0, "ls": (0, (2, 2)), "zorder": 1},
+            "bones": {"lw": linewidth, "solid_capstyle": "round", "zorder": 2, "label": "skeleton"},
+            "chain": {"lw": linewidth * 1.6, "solid_capstyle": "round", "zorder": 3, "label": "chain"},
+            "pivots": {"ls": "none", "marker": "o", "ms": 3.5, "zorder": 4},
+            "jacobian": {"lw": 1.6, "zorder": 5, "label": "Jacobian columns"},
+            "ellipsoid": {"lw": 1.0, "zorder": 5, "label": "manipulability ellipsoid"},
+            "error": {"lw": 1.4, "ls": "--", "zorder": 6, "label": "error t − e"},
+            "end": {"ls": "none", "marker": "o", "ms": 7, "zorder": 7, "label": "end point e"},
+            "target": {"ls": "none", "marker": "X", "ms": 11, "mec": "white", "mew": 0.6, "zorder": 8,
+                       "label": "target t"},
+        }
+        lines = {k: ax.plot(*nan3, color=COLORS[k], **kw)[0] for k, kw in style.items()}
+        for k in ("jacobian", "ellipsoid", "error"):
+            lines[k].set_visible(False)
+        return lines
+
+    def _decorate(self, title: str | None) -> None:
+        """Axes labels with units and the title (lean mode: no chrome, a smaller title)."""
+        ax = self.ax
+        if self.lean:
+            ax.set_axis_off()
+            self.fig.subplots_adjust(left=0, right=1, bottom=0, top=1)
+        else:
+            from matplotlib.ticker import MaxNLocator
+
+            u = self._unit
+            ax.set_xlabel(f"x ({u})")
+            ax.set_ylabel(f"y, up ({u})")
+            ax.set_zlabel(f"z ({u})")
+            for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+                axis.set_major_locator(MaxNLocator(4))
+                axis.label.set_size(LABEL)
+            ax.tick_params(labelsize=TICK)
+        text = title if title is not None else ("" if self.lean else self.sk.name)
+        self.title = ax.set_title(text, fontsize=MIN_FONT if self.lean else TITLE, y=0.97 if self.lean else 1.0)
 
     # -- geometry ---------------------------------------------------------------------------------
     def _connectors(self) -> NDArray[np.intp]:
@@ -388,7 +399,7 @@ class SkeletonArtist:
         L["error"].set_visible(self._show_error)
         if self._jac is not None or self._ell is not None:
             self._move_overlays(J)
-        for i, txt in enumerate(self._texts):
+        for i, txt in zip(self._text_bones, self._texts, strict=True):
             txt.set_position_3d(0.5 * (st[i] + en[i]))
 
     def _jacobian_now(self, J: ArrayLike | None) -> NDArray[np.float64]:
@@ -451,15 +462,19 @@ class SkeletonArtist:
         self._show_error = on
         self.lines["error"].set_visible(on)
 
-    def show_names(self, on: bool = True, fontsize: float = 7) -> None:
-        """Write (or remove) every bone's name at its midpoint."""
+    def show_names(self, on: bool = True, fontsize: float = MIN_FONT, bones: Sequence[str] | None = None) -> None:
+        """Write (or remove) bone names at the bones' midpoints: every bone, or only ``bones``."""
         for t in self._texts:
             t.remove()
         self._texts = []
+        self._text_bones = []
         if on:
             mid = 0.5 * (self.fk.start + self.fk.end)
-            for i, n in enumerate(self.sk.names):
-                self._texts.append(self.ax.text(*mid[i], n, fontsize=fontsize, color="#333333", zorder=9))
+            idx = range(self.sk.n_bones) if bones is None else [self.sk.index(b) for b in bones]
+            for i in idx:
+                txt = self.ax.text(*mid[i], self.sk.names[i], fontsize=fontsize, color="#222222", zorder=9)
+                self._texts.append(txt)
+                self._text_bones.append(i)
 
     def legend(self, **kw: Any) -> Any:
         """A legend of the visible marks (skeleton, chain, end point, target, overlays)."""
@@ -467,7 +482,7 @@ class SkeletonArtist:
                    if ln.get_label() and not ln.get_label().startswith("_") and ln.get_visible()
                    and np.isfinite(np.asarray(ln.get_data_3d()[0], dtype=float)).any()]
         kw.setdefault("loc", "upper left")
-        kw.setdefault("fontsize", 8)
+        kw.setdefault("fontsize", LEGEND)
         return self.ax.legend(handles=handles, **kw)
 
     # -- output -----------------------------------------------------------------------------------
@@ -479,7 +494,7 @@ class SkeletonArtist:
     def render(self) -> NDArray[np.uint8]:
         """Draw the figure now and return its pixels (RGBA, ``(h, w, 4)``)."""
         self.fig.canvas.draw()
-        return np.asarray(self.fig.canvas.buffer_rgba()).copy()  # type: ignore[attr-defined]
+        return np.asarray(self.fig.canvas.buffer_rgba()).copy()
 
     def _repr_png_(self) -> bytes:
         import io

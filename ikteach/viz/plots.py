@@ -1,8 +1,10 @@
 """Figures for the notebooks: convergence curves, step and damping sweeps, joint-angle trajectories.
 
 Every function takes the data (``IKResult`` records, arrays, a ``Motion``) and returns the
-``Figure`` it drew on; each figure has a title, axis labels with units and a legend. Pass ``ax=``
-to draw into an axes of your own (the sweeps take a pair of axes).
+``Figure`` it drew on; each figure has a title, axis labels with units and a legend, in the
+lecture-hall style of :mod:`ikteach.viz.style` (at most 7.2 in wide at 100 dpi, no text under
+10 pt, distinct colours). Pass ``ax=`` to draw into an axes of your own (the sweeps take a pair of
+axes).
 """
 
 from __future__ import annotations
@@ -15,8 +17,10 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from numpy.typing import ArrayLike, NDArray
 
+from ..errors import ParameterError
 from ..model.skeleton import Motion, Skeleton
 from .draw import length_unit, new_figure
+from .style import FIGURE_WIDTH, LABEL, LEGEND, PALETTE, TICK, TITLE
 
 __all__ = ["plot_error_curves", "plot_step_sweep", "plot_damping_sweep", "plot_joint_trajectories"]
 
@@ -50,6 +54,21 @@ def _axes(ax: Axes | None, figsize: tuple[float, float], pyplot: bool) -> Axes:
     return new_figure(figsize, pyplot=pyplot).add_subplot()
 
 
+def _figure(ax: Axes) -> Figure:
+    """The top-level figure of ``ax``, laid out tight."""
+    fig = ax.get_figure(root=True)
+    assert isinstance(fig, Figure)
+    fig.tight_layout()
+    return fig
+
+
+def _finish(ax: Axes, ncol: int = 1, logy: bool = False) -> None:
+    """The shared look: grid, tick labels and legend at the lecture-hall sizes."""
+    ax.grid(True, which="major", alpha=0.3)
+    ax.tick_params(labelsize=TICK)
+    ax.legend(fontsize=LEGEND, ncol=ncol)
+
+
 def plot_error_curves(results: Mapping[str, Any] | Sequence[Any], *, tol: float | None = None,
                       unit: str | None = None, ax: Axes | None = None, title: str | None = None,
                       pyplot: bool = True) -> Figure:
@@ -61,30 +80,27 @@ def plot_error_curves(results: Mapping[str, Any] | Sequence[Any], *, tol: float 
     """
     items = list(results.items()) if isinstance(results, Mapping) else [
         (getattr(r, "method", f"solve {i + 1}"), r) for i, r in enumerate(results)]
-    ax = _axes(ax, (6.4, 4.0), pyplot)
+    ax = _axes(ax, (FIGURE_WIDTH, 4.2), pyplot)
     u = _unit_of([r for _, r in items], unit)
-    for label, r in items:
+    for i, (label, r) in enumerate(items):
         e = _errors(r)
-        extra = ""
-        if hasattr(r, "reason"):
-            extra = f" ({r.reason}, {r.iterations} it.)"
-        ax.semilogy(np.arange(len(e)), _positive(e), lw=1.6, label=f"{label}{extra}")
+        extra = f" ({r.reason}, {r.iterations} it.)" if hasattr(r, "reason") else ""
+        ls = "-" if i < len(PALETTE) else "--"
+        ax.semilogy(np.arange(len(e)), _positive(e), lw=1.8, ls=ls, color=PALETTE[i % len(PALETTE)],
+                    label=f"{label}{extra}")
     if tol is not None:
-        ax.axhline(tol, color="0.4", ls=":", lw=1, label=f"tol = {tol:g} {u}")
-    ax.set_xlabel("iteration k")
-    ax.set_ylabel(f"error |t − x(θ_k)| ({u})")
-    ax.set_title(title or "Convergence: error against iteration")
-    ax.grid(True, which="major", alpha=0.3)
-    ax.legend(fontsize=8)
-    ax.figure.tight_layout()
-    return ax.figure  # type: ignore[return-value]
+        ax.axhline(tol, color="0.4", ls=":", lw=1.2, label=f"tol = {tol:.3g} {u}")
+    ax.set_xlabel("iteration k", fontsize=LABEL)
+    ax.set_ylabel(f"error |t − x(θ_k)| ({u})", fontsize=LABEL)
+    ax.set_title(title or "Convergence: error against iteration", fontsize=TITLE)
+    _finish(ax)
+    return _figure(ax)
 
 
-def _sweep(xs: ArrayLike, results: Sequence[Any] | None, iterations: ArrayLike | None,
-           errors: ArrayLike | None, converged: ArrayLike | None, xlabel: str, title: str, unit: str | None,
-           tol: float | None, axes: Sequence[Axes] | None, logx: bool, pyplot: bool,
-           label: str) -> Figure:
-    x = np.asarray(xs, dtype=float)
+def _sweep_data(x: NDArray[np.float64], results: Sequence[Any] | None, iterations: ArrayLike | None,
+                errors: ArrayLike | None, converged: ArrayLike | None, unit: str | None
+                ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.bool_], str]:
+    """``(iterations, final errors, converged, unit)`` of a sweep, from results or arrays."""
     if results is not None:
         it = np.array([r.iterations for r in results], dtype=float)
         err = np.array([r.error for r in results], dtype=float)
@@ -92,38 +108,43 @@ def _sweep(xs: ArrayLike, results: Sequence[Any] | None, iterations: ArrayLike |
         u = _unit_of(results, unit)
     else:
         if iterations is None or errors is None:
-            raise ValueError("give results=, or iterations= and errors=")
+            raise ParameterError("give results=, or iterations= and errors=")
         it = np.asarray(iterations, dtype=float)
         err = np.asarray(errors, dtype=float)
         ok = np.ones(len(x), bool) if converged is None else np.asarray(converged, dtype=bool)
         u = unit or "length units"
     if not (len(x) == len(it) == len(err) == len(ok)):
-        raise ValueError("the sweep values and the results must have the same length")
+        raise ParameterError("the sweep values and the results must have the same length")
+    return it, err, ok, u
+
+
+def _sweep(xs: ArrayLike, results: Sequence[Any] | None, iterations: ArrayLike | None,
+           errors: ArrayLike | None, converged: ArrayLike | None, xlabel: str, title: str, unit: str | None,
+           tol: float | None, axes: Sequence[Axes] | None, logx: bool, pyplot: bool,
+           label: str) -> Figure:
+    x = np.asarray(xs, dtype=float)
+    it, err, ok, u = _sweep_data(x, results, iterations, errors, converged, unit)
     if axes is None:
-        fig = new_figure((6.4, 5.2), pyplot=pyplot)
+        fig = new_figure((FIGURE_WIDTH, 5.6), pyplot=pyplot)
         a1, a2 = fig.subplots(2, 1, sharex=True)
     else:
         a1, a2 = axes
-        fig = a1.figure  # type: ignore[assignment]
-    a1.plot(x, it, color="C0", lw=1.2, label=f"iterations ({label})")
-    a1.plot(x[ok], it[ok], "o", color="C0", ms=5, label="converged")
+    a1.plot(x, it, color=PALETTE[0], lw=1.6, label=f"iterations ({label})")
+    a1.plot(x[ok], it[ok], "o", color=PALETTE[0], ms=6, label="converged")
     if (~ok).any():
-        a1.plot(x[~ok], it[~ok], "o", mfc="white", mec="C3", ms=6, label="not converged")
-    a1.set_ylabel("iterations")
-    a1.set_title(title)
-    a1.legend(fontsize=8)
-    a1.grid(True, alpha=0.3)
-    a2.semilogy(x, _positive(err), "s-", color="C1", ms=4, lw=1.2, label="final error")
+        a1.plot(x[~ok], it[~ok], "o", mfc="white", mec=PALETTE[3], mew=1.6, ms=7, label="not converged")
+    a1.set_ylabel("iterations", fontsize=LABEL)
+    a1.set_title(title, fontsize=TITLE)
+    _finish(a1)
+    a2.semilogy(x, _positive(err), "s-", color=PALETTE[1], ms=5, lw=1.6, label="final error")
     if tol is not None:
-        a2.axhline(tol, color="0.4", ls=":", lw=1, label=f"tol = {tol:g} {u}")
-    a2.set_ylabel(f"final error |t − x| ({u})")
-    a2.set_xlabel(xlabel)
-    a2.legend(fontsize=8)
-    a2.grid(True, which="major", alpha=0.3)
+        a2.axhline(tol, color="0.4", ls=":", lw=1.2, label=f"tol = {tol:.3g} {u}")
+    a2.set_ylabel(f"final error |t − x| ({u})", fontsize=LABEL)
+    a2.set_xlabel(xlabel, fontsize=LABEL)
+    _finish(a2)
     if logx:
         a2.set_xscale("log")
-    fig.tight_layout()
-    return fig  # type: ignore[return-value]
+    return _figure(a1)
 
 
 def plot_step_sweep(steps: ArrayLike, results: Sequence[Any] | None = None, *, iterations: ArrayLike | None = None,
@@ -157,6 +178,37 @@ def plot_damping_sweep(lams: ArrayLike, results: Sequence[Any] | None = None, *,
                   m or "per λ")
 
 
+def _trajectory_data(sk: Skeleton, data: Any) -> tuple[NDArray[np.float64], NDArray[np.float64], str,
+                                                      list[int] | None, str]:
+    """``(theta rows, x values, x label, default DOF or None, what the rows are)`` of ``data``."""
+    if isinstance(data, Motion):
+        th = np.asarray(data.frames, dtype=float)
+        t = np.arange(len(th), dtype=float) * float(data.frame_time)
+        return th, t, "time (s)", None, "clip"
+    if hasattr(data, "history"):
+        if data.history.poses is None:
+            raise ParameterError("this result has no recorded poses: solve with record_poses=True")
+        th = np.asarray(data.history.poses, dtype=float)
+        dof = [int(k) for k in data.chain.dof]
+        return th, np.arange(len(th), dtype=float), "iteration k", dof, f"solve ({data.method})"
+    th = np.asarray(data, dtype=float)
+    if th.ndim != 2 or th.shape[1] != sk.n_dof:
+        raise ParameterError(f"expected (k, {sk.n_dof}) joint values, got {th.shape}")
+    return th, np.arange(len(th), dtype=float), "index", None, "poses"
+
+
+def _pick_dofs(sk: Skeleton, th: NDArray[np.float64], dofs: Sequence[tuple[str, str]] | Sequence[int] | None,
+               default: list[int] | None, max_dofs: int) -> list[int]:
+    """Indices into ``theta``: the ones asked for, else the ``max_dofs`` rotations that vary most."""
+    if dofs is not None:
+        return [int(d) if isinstance(d, (int, np.integer)) else sk.dof_index(*d) for d in dofs]
+    rot = [int(k) for k in np.flatnonzero(sk.dof_is_rot)]
+    cand = [k for k in (default if default is not None else rot) if sk.dof_is_rot[k]]
+    spread = np.ptp(th[:, cand], axis=0) if len(th) else np.zeros(len(cand))
+    order = np.argsort(-spread, kind="stable")[:max_dofs]
+    return sorted(cand[int(i)] for i in order)
+
+
 def plot_joint_trajectories(sk: Skeleton, data: Any, dofs: Sequence[tuple[str, str]] | Sequence[int] | None = None,
                             *, ax: Axes | None = None, max_dofs: int = 10, title: str | None = None,
                             pyplot: bool = True) -> Figure:
@@ -168,45 +220,15 @@ def plot_joint_trajectories(sk: Skeleton, data: Any, dofs: Sequence[tuple[str, s
     result, else the ``max_dofs`` that vary most. Translations are drawn in length units on the
     same axis only if asked for explicitly.
     """
-    xlabel = "index"
-    if isinstance(data, Motion):
-        th = np.asarray(data.frames, dtype=float)
-        x = np.arange(len(th)) * data.frame_time
-        xlabel = "time (s)"
-        default = None
-        kind = "clip"
-    elif hasattr(data, "history"):
-        if data.history.poses is None:
-            raise ValueError("this result has no recorded poses: solve with record_poses=True")
-        th = np.asarray(data.history.poses, dtype=float)
-        x = np.arange(len(th))
-        xlabel = "iteration k"
-        default = [int(k) for k in data.chain.dof]
-        kind = f"solve ({data.method})"
-    else:
-        th = np.asarray(data, dtype=float)
-        if th.ndim != 2 or th.shape[1] != sk.n_dof:
-            raise ValueError(f"expected (k, {sk.n_dof}) joint values, got {th.shape}")
-        x = np.arange(len(th))
-        default = None
-        kind = "poses"
-    if dofs is not None:
-        idx = [d if isinstance(d, (int, np.integer)) else sk.dof_index(*d) for d in dofs]  # type: ignore[misc]
-    else:
-        rot = np.flatnonzero(sk.dof_is_rot)
-        cand = [k for k in (default if default is not None else rot) if sk.dof_is_rot[k]]
-        spread = np.ptp(th[:, cand], axis=0) if len(th) else np.zeros(len(cand))
-        order = np.argsort(-spread, kind="stable")[:max_dofs]
-        idx = sorted(int(cand[i]) for i in order)
-    ax = _axes(ax, (6.4, 4.0), pyplot)
-    for k in idx:
+    th, x, xlabel, default, kind = _trajectory_data(sk, data)
+    idx = _pick_dofs(sk, th, dofs, default, max_dofs)
+    ax = _axes(ax, (FIGURE_WIDTH, 4.2), pyplot)
+    for i, k in enumerate(idx):
         b, d = sk.dof_names[k]
         y = np.degrees(th[:, k]) if sk.dof_is_rot[k] else th[:, k]
-        ax.plot(x, y, lw=1.3, label=f"{b}.{d}")
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel("joint angle (degrees)")
-    ax.set_title(title or f"Joint angles over the {kind}")
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7, ncol=2 if len(idx) > 5 else 1)
-    ax.figure.tight_layout()
-    return ax.figure  # type: ignore[return-value]
+        ax.plot(x, y, lw=1.8, color=PALETTE[i % len(PALETTE)], label=f"{b}.{d}")
+    ax.set_xlabel(xlabel, fontsize=LABEL)
+    ax.set_ylabel("joint angle (degrees)", fontsize=LABEL)
+    ax.set_title(title or f"Joint angles over the {kind}", fontsize=TITLE)
+    _finish(ax, ncol=2 if len(idx) > 4 else 1)
+    return _figure(ax)
