@@ -34,7 +34,6 @@ from .errors import (
     TargetError,
 )
 from .ik.batch import BatchResult, solve_batch
-from .ik.linesearch import overshoot, path_length, predicted_iterations
 from .ik.motion import (
     MotionIKResult,
     blend_weights,
@@ -45,7 +44,11 @@ from .ik.motion import (
     smoothstep,
 )
 from .ik.rules import METHODS, SOLVERS, SingularJacobianError, pinv_matrix
-from .ik.solve import IKHistory, IKResult, solve
+from .ik.result import IKResult
+from .ik.solve import solve
+from .ik.step_size import overshoot, path_length, predicted_iterations
+from .ik.stopping import REASONS, Reason
+from .ik.trace import IKHistory
 from .io.amc import load_amc, save_amc
 from .io.asf import load_asf, save_asf
 from .io.bundled import default_paths, load_default
@@ -122,6 +125,8 @@ __all__ = [
     "MotionIKResult",
     "Pose",
     "PoseError",
+    "REASONS",
+    "Reason",
     "ReachPanel",
     "Rx",
     "Ry",

@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 import ikteach
-from ikteach.ik.linesearch import backtracking, overshoot, path_length, predicted_iterations, solve_backtracking
+from ikteach.ik.linesearch import backtracking
+from ikteach.ik.step_size import overshoot, path_length, predicted_iterations, solve_backtracking
 
 
 def test_backtracking_halves_until_armijo_holds() -> None:

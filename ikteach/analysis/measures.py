@@ -24,7 +24,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..ik.solve import IKResult, solve
+from ..ik.result import IKResult
+from ..ik.solve import solve
 from ..kinematics.chain import Chain
 from ..kinematics.jacobian import jacobian
 from ..kinematics.kernel import ChainKinematics

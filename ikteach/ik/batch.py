@@ -8,15 +8,17 @@ For every target ``n`` (one row of ``targets``) the same iteration as :func:`ikt
                                             d_n = λ²           (dls, Wampler 1986)
     θ_n  ← θ_n + step · Δθ_n  (clipped to the joint limits when limits=True)
 
-run as array code over all targets still iterating (the converged ones drop out). The stop rules
-are :func:`ikteach.solve`'s: ``converged`` when ``|e_n| < tol``; for a target beyond the chain's
-reach ``unreachable`` once the error fell by less than ``progress_tol · |e_n|`` over ``window``
-iterations (or reached the bound ``|t − p_0| − reach``); ``stalled`` after ``patience``
-iterations without a new best; else ``max_iter``. Each target keeps the best pose it saw.
+run as array code over all targets still iterating (the finished ones drop out). ``d_n`` is the
+rule's own damping formula (:attr:`ikteach.ik.rules.Rule.damping`, evaluated on an array of
+``|e_n|²``), the problem is checked by :mod:`ikteach.ik.problem`, and the stop rules are the
+array form of :func:`ikteach.solve`'s (:meth:`ikteach.ik.stopping.StopRule.after_step_many`):
+converged, max_iter, stalled, diverged, unreachable, limits, singular and numerical mean the same
+for both. Each target keeps the best pose it saw (the last one when it converged).
 """
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -24,13 +26,17 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ..errors import ParameterError
 from ..kinematics.chain import Chain
-from ..kinematics.kernel import ChainKinematics
 from ..model.skeleton import Pose, Skeleton
-from .solve import _as_pose, resolve_chain
+from .problem import IKProblem, ik_problem
+from .rules import SOLVERS, Rule
+from .step import rule_params
+from .stopping import GO_ON, StopRule, at_limit_many, improves_many
 
 Array = NDArray[np.float64]
-BATCH_METHODS = ("lm", "lm_chan", "dls")
+BATCH_METHODS = tuple(name for name, rule in SOLVERS.items() if rule.damped)
+"""The rules :func:`solve_batch` runs: those of the damped form ``Jᵀ (J Jᵀ + d I)⁻¹ e``."""
 
 
 @dataclass(frozen=True)
@@ -77,120 +83,133 @@ class BatchResult:
                 f"{self.method!r}, median {np.median(self.iterations) if len(self) else 0:g} iterations)")
 
 
-def _check_targets(targets: ArrayLike, n_eff: int) -> Array:
+class _BatchTrace:
+    """The batch's record, one entry per target: the current and best poses and errors, the
+    iterations since a new best, the last ``window + 1`` errors (all active targets are at the
+    same iteration ``k``), the reasons of the finished ones."""
+
+    def __init__(self, Q: Array, err: Array, window: int) -> None:
+        N = len(err)
+        self.Q, self.best_q = Q, Q.copy()
+        self.err0, self.best = err.copy(), err.copy()
+        self.since = np.zeros(N, dtype=np.int64)
+        self.iters = np.zeros(N, dtype=np.int64)
+        self.reason = np.full(N, GO_ON, dtype="<U11")
+        self.window = window
+        self.ring = np.full((window + 1, N), np.inf)
+        self.ring[0] = err
+
+    def record(self, act: NDArray[np.intp], it: int, Q: Array, err: Array) -> Array:
+        """Iteration ``it`` reached ``Q`` with ``err`` (rows ``act``); returns ``|e_{k−window}|``."""
+        self.Q[act] = Q
+        self.iters[act] += 1
+        better = improves_many(err, self.best[act])  # NaN is never better
+        self.best[act[better]] = err[better]
+        self.best_q[act[better]] = Q[better]
+        self.since[act] = np.where(better, 0, self.since[act] + 1)
+        self.ring[it % (self.window + 1), act] = err
+        if it < self.window:
+            return np.full(len(act), np.inf)
+        return np.asarray(self.ring[(it - self.window) % (self.window + 1), act])
+
+    def finish(self, act: NDArray[np.intp], why: NDArray[np.str_], err: Array) -> NDArray[np.bool_]:
+        """Note the reasons of the rows that stop (``why != ""``); a converged row keeps its last pose."""
+        done = why != GO_ON
+        rows = act[done]
+        self.reason[rows] = why[done]
+        conv = rows[why[done] == "converged"]
+        self.best_q[conv] = self.Q[conv]
+        self.best[conv] = err[done][why[done] == "converged"]
+        return np.asarray(~done)
+
+
+def damped_steps(rule: Rule, params: dict[str, object], J: Array, e: Array, e2: Array
+                 ) -> tuple[Array, NDArray[np.bool_]]:
+    """``Δθ_n = J_nᵀ (J_n J_nᵀ + d_n I)⁻¹ e_n`` for every row, ``d_n`` the rule's damping of
+    ``|e_n|² = e2``; and which rows have a finite ``Δθ`` (a singular ``J_n J_nᵀ + d_n I``, possible
+    only with ``d_n = 0``, gives a non-finite row)."""
+    assert rule.damping is not None
+    d = np.broadcast_to(np.asarray(rule.damping(e2, **params), dtype=float), e2.shape)
+    A = np.matmul(J, J.transpose(0, 2, 1))
+    A += d[:, None, None] * np.eye(A.shape[1])
     try:
-        T = np.array(targets, dtype=float)
-    except (TypeError, ValueError):
-        raise ValueError(f"targets must be numbers, shape (N, 3) or (N, {n_eff}, 3)") from None
-    if T.ndim == 2 and T.shape[1] == 3 and n_eff == 1:
-        T = T[:, None, :]
-    if T.ndim != 3 or T.shape[1:] != (n_eff, 3):
-        raise ValueError(f"targets must have shape (N, 3) for one effector or (N, {n_eff}, 3); got {T.shape}")
-    bad = ~np.isfinite(T).all(axis=(1, 2))
-    if bad.any():
-        raise ValueError(f"targets must be finite: {int(bad.sum())} row(s) contain NaN or inf "
-                         f"(first: row {int(np.argmax(bad))})")
-    return T
+        y = np.linalg.solve(A, e[:, :, None])
+    except np.linalg.LinAlgError:  # some row exactly singular: solve row by row
+        y = np.full(e[:, :, None].shape, np.nan)
+        for n in range(len(A)):
+            try:
+                y[n] = np.linalg.solve(A[n], e[n][:, None])
+            except np.linalg.LinAlgError:
+                pass
+    dq = np.matmul(J.transpose(0, 2, 1), y)[:, :, 0]
+    return dq, np.isfinite(dq).all(axis=1)
+
+
+def iterate_many(problem: IKProblem, rule: Rule, params: dict[str, object], step: float,
+                 stop: StopRule) -> _BatchTrace:
+    """The batch loop: :func:`ikteach.ik.solve.iterate` on arrays, with the same stop rules."""
+    kin, ch = problem.kinematics, problem.chain
+    N, m = problem.target.shape[0], 3 * ch.n_effectors
+    Tf = problem.target.reshape(N, m)
+    gap, beyond = np.broadcast_to(problem.gap, (N,)), np.broadcast_to(problem.beyond, (N,))
+    lo, hi = ch.lower, ch.upper
+    Q = np.repeat(problem.q0[None, :], N, axis=0)
+    x, J = kin.evaluate_many(Q)
+    assert J is not None
+    e = Tf - x.reshape(N, m)
+    e2 = np.einsum("nm,nm->n", e, e)
+    trace = _BatchTrace(Q, np.sqrt(e2), stop.window)
+    act = np.arange(N)
+    it = 0
+    while act.size:
+        err = np.sqrt(e2)
+        keep = trace.finish(act, stop.before_step_many(err, it, beyond[act]), err)
+        act, e, e2, J = act[keep], e[keep], e2[keep], J[keep]
+        dq, ok = damped_steps(rule, params, J, e, e2)
+        trace.reason[act[~ok]] = "numerical"
+        act, dq = act[ok], dq[ok]
+        if not act.size:
+            break
+        Qa = trace.Q[act] + step * dq
+        if problem.limits:
+            Qa = np.clip(Qa, lo, hi)
+        moved = np.linalg.norm(Qa - trace.Q[act], axis=1) if problem.limits else step * np.linalg.norm(dq, axis=1)
+        it += 1
+        x, J = kin.evaluate_many(Qa)
+        assert J is not None
+        e = Tf[act] - x.reshape(len(act), m)
+        e2 = np.einsum("nm,nm->n", e, e)
+        err = np.sqrt(e2)
+        ago = trace.record(act, it, Qa, err)
+        held = at_limit_many(Qa, lo, hi) if problem.limits else np.zeros(len(act), dtype=bool)
+        why = stop.after_step_many(err, ago, gap[act], beyond[act], trace.since[act], moved,
+                                   np.linalg.norm(Qa, axis=1), held, trace.err0[act])
+        keep = trace.finish(act, why, err)
+        act, e, e2, J = act[keep], e[keep], e2[keep], J[keep]
+    return trace
 
 
 def solve_batch(sk: Skeleton, pose: Pose | ArrayLike | None, targets: ArrayLike, chain: Chain | None = None, *,
                 start: str | None = None, end: str | Sequence[str] | None = None, method: str = "lm",
                 step: float = 1.0, tol: float = 1e-3, max_iter: int = 200, lam: float | None = None,
                 wbar: float = 1e-3, limits: bool = False, window: int = 10, progress_tol: float = 1e-4,
-                patience: int | None = 20) -> BatchResult:
+                patience: int | None = 20, stall_tol: float = 1e-12) -> BatchResult:
     """Solve IK for ``N`` targets ``(N, 3)`` (or ``(N, n_eff, 3)``) from the same start pose.
 
     ``method``: ``"lm"`` (Sugihara's damping ``½|e|² + wbar``, length²), ``"lm_chan"``
     (``lam · ½|e|²``, default ``lam = 1``) or ``"dls"`` (``lam²``, default ``lam = 0.1`` length
-    units). Other parameters as :func:`ikteach.solve`. Returns a frozen :class:`BatchResult`; no
-    NaN ever (a target whose step goes non-finite keeps its best pose, reason ``numerical``).
+    units). Other parameters as :func:`ikteach.solve`, whose stop rules it shares. Returns a frozen
+    :class:`BatchResult`; no NaN ever (a target whose step goes non-finite keeps its best pose,
+    reason ``numerical``).
     """
     t0 = time.perf_counter()
     if method not in BATCH_METHODS:
-        raise ValueError(f"unknown batch method {method!r}; choose one of {', '.join(BATCH_METHODS)}")
-    for name, v in (("step", step), ("tol", tol)):
-        if not (isinstance(v, (int, float)) and np.isfinite(v) and v > 0):
-            raise ValueError(f"{name} must be a positive finite number, got {v!r}")
-    ch = resolve_chain(sk, chain, start, end)
-    base = _as_pose(sk, pose)
-    kin = ChainKinematics(ch, base)
-    T = _check_targets(targets, ch.n_effectors)
-    N, m = T.shape[0], 3 * ch.n_effectors
-    Tf = T.reshape(N, m)
-    lam = (1.0 if method == "lm_chan" else 0.1) if lam is None else float(lam)
-    lo, hi = ch.lower, ch.upper
-    q0 = base[ch.dof].copy()
-    if limits:
-        q0 = np.clip(q0, lo, hi)
-    Q = np.repeat(q0[None, :], N, axis=0)
-    best_q = Q.copy()
-    best = np.full(N, np.inf)
-    iters = np.zeros(N, dtype=np.int64)
-    reason = np.full(N, "max_iter", dtype="<U11")
-    since = np.zeros(N, dtype=np.int64)
-    gap = np.full(N, -np.inf)
-    if not ch.root_translation:
-        gap = np.linalg.norm(T[:, 0, :] - kin.pivot(ch.first_pivot), axis=1) - ch.reach
-    beyond = gap > ch.reach * 1e-9
-    ring = np.full((window + 1, N), np.inf)  # the last window+1 errors of each target
-
-    act = np.arange(N)
-    x, J = kin.evaluate_many(Q) if N else (np.zeros((0, ch.n_effectors, 3)), np.zeros((0, m, ch.n_dof)))
-    eye = np.eye(m)
-    it = 0
-    while act.size:
-        e = Tf[act] - x.reshape(len(act), m)
-        err = np.sqrt(np.einsum("nm,nm->n", e, e))
-        finite = np.isfinite(err)
-        improved = finite & (err < best[act] * (1 - 1e-9) - 1e-15)
-        best[act[improved]] = err[improved]
-        best_q[act[improved]] = Q[act[improved]]
-        since[act] = np.where(improved, 0, since[act] + 1)
-        ring[it % (window + 1), act] = err
-        done = np.zeros(len(act), dtype=bool)
-        conv = finite & (err < tol)
-        reason[act[conv]] = "converged"
-        done |= conv
-        num = ~finite
-        reason[act[num]] = "numerical"
-        done |= num
-        if it >= window:
-            old = ring[(it - window) % (window + 1), act]
-            settled = beyond[act] & ((err - gap[act] < tol) | (old - err <= progress_tol * err)) & ~done
-            reason[act[settled]] = "unreachable"
-            done |= settled
-            if limits:
-                at = ((Q[act] <= lo + 1e-12) | (Q[act] >= hi - 1e-12)).any(axis=1)
-                held = at & (old - err <= progress_tol * err) & ~done
-                reason[act[held]] = "limits"
-                done |= held
-        if patience is not None:
-            st = (since[act] >= patience) & ~done
-            reason[act[st]] = np.where(beyond[act[st]], "unreachable", "stalled")
-            done |= st
-        if it >= max_iter:
-            left = ~done
-            reason[act[left & beyond[act]]] = "unreachable"
-            done |= left
-        if done.any():
-            keep = ~done
-            act, e, err, x, J = act[keep], e[keep], err[keep], x[keep], J[keep]
-            if not act.size:
-                break
-        # Δθ = Jᵀ (J Jᵀ + d I)⁻¹ e, all active targets at once
-        E = 0.5 * err * err
-        d = E + wbar if method == "lm" else (lam * E if method == "lm_chan" else np.full(len(act), lam * lam))
-        A = np.matmul(J, J.transpose(0, 2, 1)) + d[:, None, None] * eye
-        y = np.linalg.solve(A, e[:, :, None])
-        dq = np.matmul(J.transpose(0, 2, 1), y)[:, :, 0]
-        Qa = Q[act] + step * dq
-        if limits:
-            Qa = np.clip(Qa, lo, hi)
-        Q[act] = Qa
-        iters[act] += 1
-        it += 1
-        x, J = kin.evaluate_many(Qa)
-    conv = reason == "converged"
-    # a converged target returns its last pose (which is within tol); the others their best
-    err_out = np.where(np.isfinite(best), best, np.inf)
-    return BatchResult(best_q, conv, iters, err_out, reason, T, ch, method, base, time.perf_counter() - t0)
+        raise ParameterError(f"unknown batch method {method!r}; choose one of {', '.join(BATCH_METHODS)}")
+    if not (isinstance(step, (int, float)) and math.isfinite(step) and step > 0):
+        raise ParameterError(f"step must be a positive finite number, got {step!r}")
+    stop = StopRule(tol, max_iter, stall_tol, patience, window, progress_tol)
+    problem = ik_problem(sk, pose, targets, chain, start=start, end=end, limits=limits, batch=True)
+    params = rule_params(lam, {"wbar": wbar})
+    tr = iterate_many(problem, SOLVERS[method], params, float(step), stop)
+    return BatchResult(tr.best_q, tr.reason == "converged", tr.iters, tr.best, tr.reason, problem.target,
+                       problem.chain, method, problem.theta, time.perf_counter() - t0)

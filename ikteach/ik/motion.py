@@ -24,7 +24,8 @@ from numpy.typing import ArrayLike, NDArray
 from ..kinematics.chain import Chain
 from ..kinematics.fk import forward_kinematics
 from ..model.skeleton import Motion, Pose, Skeleton
-from .solve import IKResult, solve
+from .result import IKResult
+from .solve import solve
 
 Array = NDArray[np.float64]
 
@@ -34,8 +35,8 @@ __all__ = ["MotionIKResult", "blend_weights", "extremities", "hold_motion", "pic
 
 def smoothstep(u: ArrayLike) -> Array:
     """``s(u) = 3u² − 2u³`` on ``[0, 1]`` (clipped outside): 0 → 1 with zero slope at both ends."""
-    u = np.clip(np.asarray(u, dtype=float), 0.0, 1.0)
-    return u * u * (3.0 - 2.0 * u)
+    v: Array = np.clip(np.asarray(u, dtype=float), 0.0, 1.0)
+    return v * v * (3.0 - 2.0 * v)
 
 
 def blend_weights(n_frames: int, start: int, stop: int, ramp: int) -> Array:
@@ -181,6 +182,6 @@ def reach_in_motion(sk: Skeleton, motion: Motion, chain: Chain, goal: ArrayLike 
     return MotionIKResult(new, w, T, err, goal_err, tuple(results))
 
 
-def frames_where(weights: Sequence[float] | Array, value: float = 1.0) -> Array:
+def frames_where(weights: Sequence[float] | Array, value: float = 1.0) -> NDArray[np.intp]:
     """Indices of the frames whose weight equals ``value`` (default: the full-reach frames)."""
     return np.flatnonzero(np.isclose(np.asarray(weights, dtype=float), value))

@@ -2,8 +2,12 @@
 
 Every rule has the signature ``rule(J, e, **params) -> Δθ`` and ignores parameters it does not
 use, so any user function of that shape can stand in for one (the notebooks pass deliberately
-wrong variants). ``SOLVERS`` maps names to rules. Units: ``e`` and ``λ`` in skeleton length
-units, ``Δθ`` in radians (before the driver multiplies it by ``step``).
+wrong variants). Each rule here is a :class:`Rule` record (made by the ``@rule`` decorator):
+callable exactly like the function it holds, and saying whether it has the damped form
+``Jᵀ (J Jᵀ + d I)⁻¹ e`` and its ``d`` (then :func:`ikteach.solve` may take a 3×3 fast path on
+floats, and :func:`ikteach.solve_batch` runs it on arrays). ``SOLVERS`` maps names to rules.
+Units: ``e`` and ``λ`` in skeleton length units, ``Δθ`` in radians (before the driver multiplies
+it by ``step``).
 
 References: S. R. Buss, *Introduction to Inverse Kinematics with Jacobian Transpose, Pseudoinverse
 and Damped Least Squares methods* (2004); S. R. Buss and J.-S. Kim, *Selectively Damped Least
@@ -18,8 +22,8 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from dataclasses import dataclass
 from operator import mul
-from typing import Any, Protocol
 
 import numpy as np
 import scipy.linalg
@@ -28,14 +32,49 @@ from numpy.typing import NDArray
 from ..errors import IKTeachError
 
 Array = NDArray[np.float64]
-
-
-class SolverRule(Protocol):
-    def __call__(self, J: Array, e: Array, **params: Any) -> Array: ...
+FloatOrArray = float | Array  # one solve's eᵀe, or one per target in a batch
 
 
 class SingularJacobianError(IKTeachError, np.linalg.LinAlgError):
     """The method's formula does not exist at this ``J`` (e.g. ``J Jᵀ`` is singular)."""
+
+
+@dataclass(frozen=True)
+class Rule:
+    """A Δθ rule by name: ``rule(J, e, **params)`` calls ``fn``; ``damping`` is ``None`` or, for a
+    rule of the damped form ``Δθ = Jᵀ (J Jᵀ + d I)⁻¹ e``, the function ``d(eᵀe, **params)``
+    (length²), which lets the driver compute one effector's step on floats
+    (:func:`damped_step3`) and :func:`ikteach.solve_batch` the same step on arrays."""
+
+    name: str
+    fn: Callable[..., Array]
+    damping: Callable[..., FloatOrArray] | None = None
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "__doc__", self.fn.__doc__)  # help(SOLVERS["dls"]) shows the equation
+
+    def __call__(self, J: Array, e: Array, **params: object) -> Array:
+        return self.fn(J, e, **params)
+
+    @property
+    def damped(self) -> bool:
+        """Whether the rule is ``Jᵀ (J Jᵀ + d I)⁻¹ e`` with the known ``d`` of :attr:`damping`."""
+        return self.damping is not None
+
+
+def as_rule(fn: Callable[..., Array] | Rule) -> Rule:
+    """A user's own ``rule(J, e, **params)`` as a :class:`Rule` (no fast path: the driver knows
+    nothing about its formula); a :class:`Rule` is returned as it is."""
+    if isinstance(fn, Rule):
+        return fn
+    return Rule(getattr(fn, "__name__", "custom"), fn)
+
+
+def rule(name: str, damping: Callable[..., FloatOrArray] | None = None) -> Callable[[Callable[..., Array]], Rule]:
+    """Decorator: the function ``fn(J, e, **params)`` as the :class:`Rule` called ``name``."""
+    def make(fn: Callable[..., Array]) -> Rule:
+        return Rule(name, fn, damping)
+    return make
 
 
 def cholesky_solve3(a00: float, a01: float, a02: float, a11: float, a12: float, a22: float,
@@ -83,7 +122,7 @@ def solve_damped(J: Array, e: Array, d: float) -> Array:
         y = cholesky_solve3(a00, a01, a02, a11, a12, a22, e0, e1, e2)
         if y is not None:
             return np.array(y)
-    return np.linalg.solve(A, e)
+    return np.asarray(np.linalg.solve(A, e), dtype=np.float64)
 
 
 def damped_step3(J: list[list[float]], e: list[float], d: float) -> list[float] | None:
@@ -104,7 +143,8 @@ def damped_step3(J: list[list[float]], e: list[float], d: float) -> list[float] 
     return [a * y0 + b * y1 + c * y2 for a, b, c in zip(J0, J1, J2, strict=True)]
 
 
-def transpose(J: Array, e: Array, **_: Any) -> Array:
+@rule("transpose")
+def transpose(J: Array, e: Array, **_: object) -> Array:
     """Jacobian transpose with Buss's step length (Buss 2004, eq. 6)::
 
         Δθ = α Jᵀ e,   α = ⟨e, J Jᵀ e⟩ / ⟨J Jᵀ e, J Jᵀ e⟩
@@ -119,39 +159,44 @@ def transpose(J: Array, e: Array, **_: Any) -> Array:
     return (e @ JJe / den) * g
 
 
-def pinv(J: Array, e: Array, *, tol: float = 1e-6, **_: Any) -> Array:
+@rule("pinv")
+def pinv(J: Array, e: Array, *, tol: float = 1e-6, **_: object) -> Array:
     """Pseudoinverse by a hand-made thin SVD: ``Δθ = J⁺ e = V Σ⁺ Uᵀ e``.
 
     ``Σ⁺`` inverts the singular values ``σ_i > tol`` and zeroes the rest (``tol`` absolute, in
     length units per radian; 1e-6 as in the course framework). Buss 2004, eq. 8.
     """
     U, s, Vt = np.linalg.svd(J, full_matrices=False)
-    s_inv = np.where(s > tol, 1.0 / np.where(s > tol, s, 1.0), 0.0)
+    s_inv: Array = np.where(s > tol, 1.0 / np.where(s > tol, s, 1.0), 0.0)
     return Vt.T @ (s_inv * (U.T @ e))
 
 
 def pinv_matrix(J: Array, tol: float = 1e-6) -> Array:
     """``J⁺ = V Σ⁺ Uᵀ`` as a matrix (same tolerance rule as :func:`pinv`)."""
     U, s, Vt = np.linalg.svd(J, full_matrices=False)
-    s_inv = np.where(s > tol, 1.0 / np.where(s > tol, s, 1.0), 0.0)
-    return (Vt.T * s_inv) @ U.T
+    s_inv: Array = np.where(s > tol, 1.0 / np.where(s > tol, s, 1.0), 0.0)
+    Jp: Array = (Vt.T * s_inv) @ U.T
+    return Jp
 
 
-def lstsq(J: Array, e: Array, **_: Any) -> Array:
+@rule("lstsq")
+def lstsq(J: Array, e: Array, **_: object) -> Array:
     """Minimum-norm least squares by ``scipy.linalg.lstsq(J, e, lapack_driver="gelsd")``.
 
     LAPACK's divide-and-conquer SVD: the analogue of Eigen's ``J.bdcSvd(ComputeThinU |
     ComputeThinV).solve(e)`` used in the course framework.
     """
-    return scipy.linalg.lstsq(J, e, lapack_driver="gelsd")[0]
+    return np.asarray(scipy.linalg.lstsq(J, e, lapack_driver="gelsd")[0], dtype=np.float64)
 
 
-def numpy_pinv(J: Array, e: Array, **_: Any) -> Array:
+@rule("numpy_pinv")
+def numpy_pinv(J: Array, e: Array, **_: object) -> Array:
     """``numpy.linalg.pinv(J) @ e`` (relative cut-off ``rcond = 1e-15 · max σ``)."""
     return np.linalg.pinv(J) @ e
 
 
-def normal(J: Array, e: Array, **_: Any) -> Array:
+@rule("normal")
+def normal(J: Array, e: Array, **_: object) -> Array:
     """Right pseudoinverse from the normal equations: ``Δθ = Jᵀ (J Jᵀ)⁻¹ e``.
 
     Exists only when ``J`` has full row rank; raises :class:`SingularJacobianError` when
@@ -166,8 +211,14 @@ def normal(J: Array, e: Array, **_: Any) -> Array:
             "use 'pinv', 'lstsq' or 'dls'")
     return J.T @ np.linalg.solve(A, e)
 
+def dls_damping(e2: FloatOrArray, *, lam: float = 0.1, **_: object) -> FloatOrArray:
+    """The ``d`` of :func:`dls` in ``(J Jᵀ + d I)``: ``λ²`` (``e2 = eᵀe`` unused; a float, or an
+    array with one ``eᵀe`` per target, as for every damping formula here)."""
+    return lam * lam
 
-def dls(J: Array, e: Array, *, lam: float = 0.1, **_: Any) -> Array:
+
+@rule("dls", dls_damping)
+def dls(J: Array, e: Array, *, lam: float = 0.1, **_: object) -> Array:
     """Damped least squares (Wampler 1986; Buss 2004, eq. 10–11)::
 
         Δθ = Jᵀ (J Jᵀ + λ² I)⁻¹ e = Σ_i σ_i / (σ_i² + λ²) · v_i u_iᵀ e
@@ -177,15 +228,13 @@ def dls(J: Array, e: Array, *, lam: float = 0.1, **_: Any) -> Array:
     return J.T @ solve_damped(J, e, lam * lam)
 
 
-def dls_damping(e2: float, *, lam: float = 0.1, **_: Any) -> float:
-    """The ``d`` of :func:`dls` in ``(J Jᵀ + d I)``: ``λ²`` (``e2 = eᵀe`` unused)."""
-    return lam * lam
 
-
-def dls_svd(J: Array, e: Array, *, lam: float = 0.1, **_: Any) -> Array:
+@rule("dls_svd")
+def dls_svd(J: Array, e: Array, *, lam: float = 0.1, **_: object) -> Array:
     """The SVD form of :func:`dls`: ``Σ σ_i/(σ_i² + λ²) v_i u_iᵀ e`` (same numbers)."""
     U, s, Vt = np.linalg.svd(J, full_matrices=False)
-    return Vt.T @ (s / (s * s + lam * lam) * (U.T @ e))
+    gain: Array = s / (s * s + lam * lam)
+    return Vt.T @ (gain * (U.T @ e))
 
 
 def _clamp_max_abs(w: Array, d: float) -> Array:
@@ -193,7 +242,8 @@ def _clamp_max_abs(w: Array, d: float) -> Array:
     return w if m <= d else w * (d / m)
 
 
-def sdls(J: Array, e: Array, *, gamma_max: float = np.pi / 4, **_: Any) -> Array:
+@rule("sdls")
+def sdls(J: Array, e: Array, *, gamma_max: float = np.pi / 4, **_: object) -> Array:
     """Selectively damped least squares (Buss & Kim 2005, §3).
 
     For each singular triple ``(σ_i, u_i, v_i)`` of ``J = U Σ Vᵀ`` with ``σ_i > 0``::
@@ -225,23 +275,29 @@ def sdls(J: Array, e: Array, *, gamma_max: float = np.pi / 4, **_: Any) -> Array
         out += _clamp_max_abs((alpha / si) * v, gamma)
     return _clamp_max_abs(out, gamma_max)
 
+def lm_chan_damping(e2: FloatOrArray, *, lam: float = 1.0, **_: object) -> FloatOrArray:
+    """The ``d`` of :func:`lm_chan`: ``λ E_k`` with ``E_k = ½ eᵀe`` (``e2 = eᵀe``)."""
+    return lam * (0.5 * e2)
 
-def lm_chan(J: Array, e: Array, *, lam: float = 1.0, **_: Any) -> Array:
+
+@rule("lm_chan", lm_chan_damping)
+def lm_chan(J: Array, e: Array, *, lam: float = 1.0, **_: object) -> Array:
     """Levenberg–Marquardt with Chan & Lawrence's error damping (1988)::
 
         Δθ = Jᵀ (J Jᵀ + λ E_k I)⁻¹ e,   E_k = ½ eᵀ e
 
     The damping shrinks as the error does, so the end game is Gauss–Newton fast.
     """
-    return J.T @ solve_damped(J, e, lm_chan_damping(float(e @ e), lam=lam))
+    return J.T @ solve_damped(J, e, float(lm_chan_damping(float(e @ e), lam=lam)))
 
 
-def lm_chan_damping(e2: float, *, lam: float = 1.0, **_: Any) -> float:
-    """The ``d`` of :func:`lm_chan`: ``λ E_k`` with ``E_k = ½ eᵀe`` (``e2 = eᵀe``)."""
-    return lam * (0.5 * e2)
+def lm_sugihara_damping(e2: FloatOrArray, *, wbar: float = 1e-3, **_: object) -> FloatOrArray:
+    """The ``d`` of :func:`lm_sugihara`: ``E_k + w̄`` with ``E_k = ½ eᵀe`` (``e2 = eᵀe``)."""
+    return 0.5 * e2 + wbar
 
 
-def lm_sugihara(J: Array, e: Array, *, wbar: float = 1e-3, **_: Any) -> Array:
+@rule("lm", lm_sugihara_damping)
+def lm_sugihara(J: Array, e: Array, *, wbar: float = 1e-3, **_: object) -> Array:
     """Levenberg–Marquardt with Sugihara's damping (2011)::
 
         Δθ = (Jᵀ J + W_N)⁻¹ Jᵀ e,   W_N = (E_k + w̄) I,   E_k = ½ eᵀ e
@@ -251,15 +307,12 @@ def lm_sugihara(J: Array, e: Array, *, wbar: float = 1e-3, **_: Any) -> Array:
     ``w̄ ≈ 1e-3 · l²`` for a characteristic length ``l``. Solves unreachable targets to the
     closest point without blowing up.
     """
-    return J.T @ solve_damped(J, e, lm_sugihara_damping(float(e @ e), wbar=wbar))
+    return J.T @ solve_damped(J, e, float(lm_sugihara_damping(float(e @ e), wbar=wbar)))
 
 
-def lm_sugihara_damping(e2: float, *, wbar: float = 1e-3, **_: Any) -> float:
-    """The ``d`` of :func:`lm_sugihara`: ``E_k + w̄`` with ``E_k = ½ eᵀe`` (``e2 = eᵀe``)."""
-    return 0.5 * e2 + wbar
 
-
-def pinv_nullspace(J: Array, e: Array, *, phi: Array | None = None, tol: float = 1e-6, **_: Any) -> Array:
+@rule("pinv_nullspace")
+def pinv_nullspace(J: Array, e: Array, *, phi: Array | None = None, tol: float = 1e-6, **_: object) -> Array:
     """Pseudoinverse with a secondary goal in the null space (Buss 2004, eq. 9)::
 
         Δθ = J⁺ e + (I − J⁺ J) φ
@@ -274,29 +327,10 @@ def pinv_nullspace(J: Array, e: Array, *, phi: Array | None = None, tol: float =
     return out
 
 
-SOLVERS: dict[str, Callable[..., Array]] = {
-    "transpose": transpose,
-    "pinv": pinv,
-    "lstsq": lstsq,
-    "numpy_pinv": numpy_pinv,
-    "normal": normal,
-    "dls": dls,
-    "dls_svd": dls_svd,
-    "sdls": sdls,
-    "lm": lm_sugihara,
-    "lm_chan": lm_chan,
-    "pinv_nullspace": pinv_nullspace,
-}
-"""Name → Δθ rule. ``"lm"`` is Sugihara's; ``"ccd"`` (not a Jacobian rule) is handled by
-:func:`ikteach.solve` itself and listed in :data:`METHODS`."""
-
-DAMPING: dict[Callable[..., Array], Callable[..., float]] = {
-    dls: dls_damping,
-    lm_chan: lm_chan_damping,
-    lm_sugihara: lm_sugihara_damping,
-}
-"""The rules of the form ``Δθ = Jᵀ (J Jᵀ + d I)⁻¹ e``, each with its ``d(eᵀe, **params)``: for one
-effector :func:`ikteach.solve` computes them with :func:`damped_step3` on floats."""
+SOLVERS: dict[str, Rule] = {r.name: r for r in (
+    transpose, pinv, lstsq, numpy_pinv, normal, dls, dls_svd, sdls, lm_sugihara, lm_chan, pinv_nullspace)}
+"""Name → Δθ rule (a callable :class:`Rule`). ``"lm"`` is Sugihara's; ``"ccd"`` (not a Jacobian
+rule) is a step of its own (:mod:`ikteach.ik.ccd`) and listed in :data:`METHODS`."""
 
 METHODS: tuple[str, ...] = (*SOLVERS, "ccd")
 """Every ``method=`` that :func:`ikteach.solve` accepts."""

@@ -1,0 +1,61 @@
+"""Cyclic coordinate descent (CCD): a step that needs no Jacobian.
+
+One sweep (Wang & Chen 1991; Buss 2004, §6) visits each DOF from the end of the chain to its
+start and sets it exactly to the angle (about its world axis ``a``, through its pivot ``p``) that
+brings the effectors closest to their targets::
+
+    δ = atan2(Σ_l a·(r_e × r_t), Σ_l r_e⊥·r_t⊥),   r_e = x_l − p,  r_t = t_l − p
+
+(``⊥``: the part perpendicular to ``a``; ``l`` over the effectors the DOF moves). A translation
+DOF moves by the mean error along its axis. With joint limits each DOF is clipped as it is set.
+Lengths in skeleton units, angles in radians.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..kinematics.kernel import ChainKinematics
+
+Array = NDArray[np.float64]
+Point = Sequence[float]
+
+
+def rotation_delta(a: Array, p: Array, points: Sequence[tuple[Point, Point]]) -> float:
+    """``δ = atan2(Σ a·(r_e × r_t), Σ r_e⊥·r_t⊥)`` over the (effector, target) pairs ``points``."""
+    num = den = 0.0
+    for x, t in points:
+        re = np.array(x) - p
+        rt = np.array(t) - p
+        re = re - (re @ a) * a
+        rt = rt - (rt @ a) * a
+        num += float(a @ np.cross(re, rt))
+        den += float(re @ rt)
+    return math.atan2(num, den)
+
+
+def translation_delta(a: Array, points: Sequence[tuple[Point, Point]]) -> float:
+    """The mean error ``(t − x)·a`` along the axis ``a`` (0 when the DOF moves no effector)."""
+    if not points:
+        return 0.0
+    return float(np.mean([(np.array(t) - np.array(x)) @ a for x, t in points]))
+
+
+def ccd_sweep(kin: ChainKinematics, q: Array, target: Array, lower: Array, upper: Array, limits: bool) -> Array:
+    """One CCD sweep from ``q`` (chain DOF) towards ``target`` ``(n_eff, 3)``; returns the new ``q``."""
+    q = np.array(q, dtype=float)
+    for c in reversed(range(kin.n_dof)):
+        xs, axes, taxes, P = kin.frames(q)
+        rot = [(s, a) for cc, s, a, _ in axes if cc == c]
+        s, a_t = rot[0] if rot else next((s, a) for cc, s, a in taxes if cc == c)
+        drives = kin.steps[s].drives
+        pairs = [(x, t) for l, (x, t) in enumerate(zip(xs, target, strict=True)) if drives[l]]
+        a = np.array(a_t)
+        q[c] += rotation_delta(a, np.array(P[s]), pairs) if rot else translation_delta(a, pairs)
+        if limits:
+            q[c] = min(max(q[c], lower[c]), upper[c])
+    return q

@@ -1,0 +1,214 @@
+"""One iteration's move of the pose: a Jacobian rule's ``Δθ`` (or a CCD sweep), sized and clipped.
+
+For a Jacobian rule (Buss 2004, §4)::
+
+    e  ← e · min(1, D_max / |e|)       (clamp_error = D_max, when given)
+    Δθ = rule(J(θ), e, **params)       (a rule from SOLVERS, or your own function)
+    s  = step · min(1, clamp_angle / max_k |step · Δθ_k|)
+    θ  ← clip(θ + s Δθ, lower, upper)  (joint limits, when limits=True)
+
+With ``line_search`` the step ``s`` is the one a backtracking (Armijo) search accepts, starting
+from the ``s`` above. A rule of the damped form ``Δθ = Jᵀ (J Jᵀ + d I)⁻¹ e`` (its
+:attr:`~ikteach.ik.rules.Rule.damping` gives ``d``) is computed for one effector on Python floats
+(:func:`~ikteach.ik.rules.damped_step3`): the same numbers as the rule, without NumPy's per-call
+overhead. A step that cannot be taken raises :class:`Halt` with the reason.
+Lengths in skeleton units, angles in radians, ``step`` and ``s`` dimensionless.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from operator import mul
+from typing import Protocol
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..errors import ParameterError
+from ..kinematics.chain import Chain
+from ..model.skeleton import Skeleton
+from .ccd import ccd_sweep
+from .linesearch import Armijo
+from .problem import IKProblem
+from .rules import SOLVERS, Rule, SingularJacobianError, as_rule, damped_step3
+from .stopping import Reason
+
+Array = NDArray[np.float64]
+Rows = list[list[float]]
+JacobianFn = Callable[[Skeleton, Array, Chain], Array]
+
+
+class Halt(Exception):
+    """The step cannot be taken: ``reason`` (``None``: no step lowers the error, and the stop rule
+    says why the solve is stuck) and a message in words."""
+
+    def __init__(self, reason: Reason | None, message: str) -> None:
+        super().__init__(message)
+        self.reason = reason
+        self.message = message
+
+
+class Step(Protocol):
+    """``step(q, e, err, J) -> (q_new, |q_new − q|, s)``: one move from the chain DOF ``q`` with
+    error ``e`` (``err = |e|``) and Jacobian rows ``J`` (``None`` unless :attr:`needs_jacobian`)."""
+
+    name: str
+    needs_jacobian: bool
+
+    def __call__(self, q: list[float], e: list[float], err: float, J: Rows | None) -> tuple[list[float], float, float]:
+        ...
+
+
+def _clip(q: list[float], lo: list[float], hi: list[float]) -> list[float]:
+    """``clip(q, lower, upper)`` on floats (``±inf`` where a DOF has no limit)."""
+    return [min(max(v, a), b) for v, a, b in zip(q, lo, hi, strict=True)]
+
+
+class CCDStep:
+    """One CCD sweep (:func:`ikteach.ik.ccd.ccd_sweep`) per iteration."""
+
+    name = "ccd"
+    needs_jacobian = False
+
+    def __init__(self, problem: IKProblem) -> None:
+        self.problem = problem
+
+    def __call__(self, q: list[float], e: list[float], err: float, J: Rows | None) -> tuple[list[float], float, float]:
+        p = self.problem
+        q_new = ccd_sweep(p.kinematics, np.array(q), p.target, p.chain.lower, p.chain.upper, p.limits).tolist()
+        return q_new, math.dist(q_new, q), 1.0
+
+
+class JacobianStep:
+    """``θ ← clip(θ + s Δθ)`` with ``Δθ = rule(J, e, **params)`` (the module's equations)."""
+
+    needs_jacobian = True
+
+    def __init__(self, problem: IKProblem, rule: Rule, params: dict[str, object], *, step: float,
+                 clamp_error: float | None, clamp_angle: float | None, secondary: Callable[[Array], Array] | None,
+                 jacobian: JacobianFn | None, search: Armijo | None) -> None:
+        self.problem, self.rule, self.params = problem, rule, params
+        self.step, self.clamp_error, self.clamp_angle = step, clamp_error, clamp_angle
+        self.secondary, self.jacobian, self.search = secondary, jacobian, search
+        self.name = rule.name + (" + backtracking" if search is not None else "")
+        one = problem.chain.n_effectors == 1 and jacobian is None
+        self.damping = rule.damping if one else None  # the 3×3 fast path on floats
+        self.needs_jacobian = jacobian is None  # the kernel's analytic J, else the user's function
+        self.lo: list[float] = problem.chain.lower.tolist() if problem.limits else []  # empty: no limits
+        self.hi: list[float] = problem.chain.upper.tolist() if problem.limits else []
+        self.target = problem.target.reshape(-1).tolist() if search is not None else []  # for the line search
+
+    def __call__(self, q: list[float], e: list[float], err: float, J: Rows | None) -> tuple[list[float], float, float]:
+        if self.jacobian is not None:
+            p = self.problem
+            J = np.asarray(self.jacobian(p.skeleton, p.kinematics.full_theta(q), p.chain), dtype=float).tolist()
+        assert J is not None
+        ce = self.clamp_error
+        dq = self.delta(J, e if ce is None or err <= ce else [v * (ce / err) for v in e], q)
+        s = self.step
+        if self.clamp_angle is not None and s * max(map(abs, dq)) > self.clamp_angle:
+            s *= self.clamp_angle / (s * max(map(abs, dq)))
+        if self.search is not None:
+            s = self.backtrack(q, e, err, J, dq, s)
+        if s == 1.0:
+            q_new = [a + b for a, b in zip(q, dq, strict=True)]
+        else:
+            q_new = [a + s * b for a, b in zip(q, dq, strict=True)]
+        if self.lo:
+            q_new = _clip(q_new, self.lo, self.hi)
+            return q_new, math.dist(q_new, q), s
+        return q_new, abs(s) * math.hypot(*dq), s
+
+    def delta(self, J: Rows, e: list[float], q: list[float]) -> list[float]:
+        """``Δθ = rule(J, e, **params)`` as floats (``phi = secondary(q)`` given to the rule too)."""
+        if self.damping is not None:
+            d = float(self.damping(e[0] * e[0] + e[1] * e[1] + e[2] * e[2], **self.params))
+            dq = damped_step3(J, e, d)
+            if dq is not None and math.isfinite(math.hypot(*dq)):
+                return dq
+            if dq is not None:
+                raise Halt("numerical", "the solver returned NaN or inf")
+        kw = self.params if self.secondary is None else {**self.params, "phi": np.asarray(self.secondary(np.array(q)),
+                                                                                           dtype=float)}
+        try:
+            out = np.asarray(self.rule(np.asarray(J, dtype=float), np.array(e), **kw), dtype=float)
+        except (SingularJacobianError, np.linalg.LinAlgError) as exc:
+            raise Halt("singular", str(exc)) from None
+        if out.shape != (len(q),):
+            raise ParameterError(f"the solver returned Δθ of shape {out.shape}; expected {(len(q),)}")
+        return _finite(out.tolist())
+
+    def backtrack(self, q: list[float], e: list[float], err: float, J: Rows, dq: list[float], s: float) -> float:
+        """The step ``s' ≤ s`` the Armijo search accepts along ``Δθ`` (slope ``g = −eᵀ J Δθ / |e|``)."""
+        assert self.search is not None
+        slope = -sum(map(mul, e, [sum(map(mul, row, dq)) for row in J])) / err
+        if not slope < 0:
+            raise Halt(None, "Δθ is not a descent direction for |e| (slope ≥ 0)")
+        ls = self.search.search(lambda s_: self.error_after(q, dq, s_), err, slope, s)
+        if not ls.accepted:
+            raise Halt(None, f"no step ≥ {self.search.min_step:g} decreases the error enough (Armijo condition)")
+        return ls.s
+
+    def error_after(self, q: list[float], dq: list[float], s: float) -> float:
+        """``|t − x(clip(θ + s Δθ))|``."""
+        q_new = [a + s * b for a, b in zip(q, dq, strict=True)]
+        if self.lo:
+            q_new = _clip(q_new, self.lo, self.hi)
+        x, _ = self.problem.kinematics.point_rows(q_new, jac=False)
+        return math.hypot(*[a - b for a, b in zip(self.target, x, strict=True)])
+
+
+def _finite(dq: list[float]) -> list[float]:
+    if not math.isfinite(math.hypot(*dq)):
+        raise Halt("numerical", "the solver returned NaN or inf")
+    return dq
+
+
+def _positive(name: str, v: object) -> float:
+    if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+        raise ParameterError(f"{name} must be a positive finite number, got {v!r}")
+    return float(v)
+
+
+def rule_of(method: str | Callable[..., Array]) -> Rule | None:
+    """The Δθ rule for ``method=`` (a name in ``SOLVERS``, ``"ccd"`` → ``None``, or a function)."""
+    if isinstance(method, str):
+        if method != "ccd" and method not in SOLVERS:
+            raise ParameterError(f"unknown method {method!r}; choose one of {', '.join([*SOLVERS, 'ccd'])}")
+        return SOLVERS.get(method)
+    if callable(method):
+        return as_rule(method)
+    raise ParameterError(f"method must be a name or a function, got {method!r}")
+
+
+def rule_params(lam: float | None, params: dict[str, object]) -> dict[str, object]:
+    """The keywords for the rule: ``lam`` (checked, when given) and ``pinv_tol`` passed on as ``tol``."""
+    out = dict(params)
+    if lam is not None:
+        if not (isinstance(lam, (int, float)) and math.isfinite(lam) and lam >= 0):
+            raise ParameterError(f"lam must be a finite number >= 0, got {lam!r}")
+        out["lam"] = lam
+    if "pinv_tol" in out:
+        out["tol"] = out.pop("pinv_tol")
+    return out
+
+
+def make_step(problem: IKProblem, method: str | Callable[..., Array], *, step: float = 1.0, lam: float | None = None,
+              clamp_error: float | None = None, clamp_angle: float | None = None,
+              secondary: Callable[[Array], Array] | None = None, jacobian: JacobianFn | None = None,
+              line_search: bool | str | None = False, search: Armijo | None = None,
+              params: dict[str, object] | None = None) -> Step:
+    """The step of ``solve(method=...)``: CCD, or a Jacobian rule with its settings (checked here)."""
+    rule = rule_of(method)
+    step = _positive("step", step)
+    kw = rule_params(lam, params or {})
+    if line_search not in (False, None, True, "backtracking"):
+        raise ParameterError(f"line_search must be False, True or 'backtracking', got {line_search!r}")
+    if rule is None:
+        if line_search:
+            raise ParameterError("line_search needs a Jacobian method (Δθ along which to search), not 'ccd'")
+        return CCDStep(problem)
+    return JacobianStep(problem, rule, kw, step=step, clamp_error=clamp_error, clamp_angle=clamp_angle,
+                        secondary=secondary, jacobian=jacobian,
+                        search=(search or Armijo()) if line_search else None)

@@ -1,0 +1,198 @@
+"""When an IK iteration stops, and why: the one definition, for one solve and for a batch.
+
+With ``|e_k|`` the error after iteration ``k`` (skeleton length units), ``gap = |t − p_0| − reach``
+the distance a target lies beyond the chain's reach (``p_0`` its first pivot; ``−∞`` when the
+root may translate), and a target *beyond reach* when ``gap > 10⁻⁹ · reach``:
+
+====================  ==========================================================================
+before a step         ``converged`` if ``|e_k| < tol``; else, at ``k = max_iter``, ``max_iter``
+                      (``unreachable`` for a target beyond reach)
+after a step          ``numerical`` if ``|e_k|`` is not finite; nothing more if ``|e_k| < tol``
+                      (converged at the next check); else ``unreachable`` for a target beyond reach
+                      that is *slow* or within ``tol`` of the bound (``|e_k| − gap < tol``);
+                      ``limits`` if *slow* with a DOF at its joint limit; and when the pose is
+                      *still* or ``patience`` iterations brought no new best, the *stuck* reason
+stuck                 ``unreachable`` (beyond reach), ``limits`` (a DOF at its limit), ``diverged``
+                      (``|e_k| > |e_0|``), else ``stalled``
+====================  ==========================================================================
+
+* slow: ``|e_{k−window}| − |e_k| ≤ progress_tol · |e_k|`` (only once ``k ≥ window``);
+* still: ``|Δθ| ≤ stall_tol · min(10⁶, 1 + |θ|)`` (radians);
+* a new best: ``|e_k| < best · (1 − 10⁻⁹) − 10⁻¹⁵``;
+* at a limit: some DOF within ``10⁻¹²`` of its lower or upper limit.
+
+``singular`` and ``numerical`` also come from the step itself (the rule's formula does not exist,
+or its ``Δθ`` is not finite). :class:`StopRule` evaluates these tests for one solve on Python
+floats (:meth:`StopRule.after_step`) and for many targets at once on arrays
+(:meth:`StopRule.after_step_many`); the tests pin the two to each other.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Literal, get_args
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..errors import ParameterError
+
+Array = NDArray[np.float64]
+Bools = NDArray[np.bool_]
+Reasons = NDArray[np.str_]
+Bounds = tuple[Sequence[float], Sequence[float]]  # (lower, upper) joint limits of the chain DOF
+
+Reason = Literal["converged", "max_iter", "stalled", "diverged", "unreachable", "limits", "singular",
+                 "numerical"]
+"""Why a solve ended: one of these eight names (:data:`REASONS` says what each means)."""
+
+REASONS: dict[Reason, str] = {
+    "converged": "the end point is within tol of the target",
+    "max_iter": "stopped after max_iter iterations without reaching tol",
+    "stalled": "the pose stopped changing before reaching tol (a local minimum or too small a step)",
+    "diverged": "the error grew and did not come back down (the step is too large for this method?)",
+    "unreachable": "the target is beyond the chain's reach; the pose found is the closest one",
+    "limits": "the joint limits hold the chain away from the target",
+    "singular": "the solver's formula does not exist at this Jacobian",
+    "numerical": "the solver returned a non-finite Δθ; the last finite pose is returned",
+}
+assert set(REASONS) == set(get_args(Reason))
+
+GO_ON = ""
+"""The entry of :meth:`StopRule.after_step_many` for a target that keeps iterating."""
+
+LIMIT_EPS = 1e-12   # radians (or length units): "at its limit"
+BEST_REL, BEST_ABS = 1e-9, 1e-15  # a new best must beat the old one by this much
+STILL_CAP = 1e6     # the stall test's scale 1 + |θ| is capped here
+
+
+def at_limit(q: Sequence[float], lower: Sequence[float], upper: Sequence[float]) -> bool:
+    """Whether some DOF of ``q`` is at (within ``10⁻¹²`` of) its lower or upper limit."""
+    return any(v <= a + LIMIT_EPS or v >= b - LIMIT_EPS for v, a, b in zip(q, lower, upper, strict=True))
+
+
+def at_limit_many(Q: Array, lower: Array, upper: Array) -> Bools:
+    """:func:`at_limit` for each row of ``Q`` ``(N, n_dof)``."""
+    return np.asarray(((Q <= lower + LIMIT_EPS) | (Q >= upper - LIMIT_EPS)).any(axis=1))
+
+
+def improves(err: float, best: float) -> bool:
+    """Whether ``err`` is a new best (lower than ``best`` by more than rounding)."""
+    return err < best * (1.0 - BEST_REL) - BEST_ABS
+
+
+def improves_many(err: Array, best: Array) -> Bools:
+    """:func:`improves` per target."""
+    return err < best * (1.0 - BEST_REL) - BEST_ABS
+
+
+def stuck(beyond: bool, held: bool, err: float, err0: float) -> Reason:
+    """Why a solve that stopped moving (or improving) ended where it did."""
+    if beyond:
+        return "unreachable"
+    if held:
+        return "limits"
+    return "diverged" if err > err0 else "stalled"
+
+
+def stuck_many(beyond: Bools, held: Bools, err: Array, err0: Array) -> Reasons:
+    """:func:`stuck` per target."""
+    return np.where(beyond, "unreachable", np.where(held, "limits", np.where(err > err0, "diverged", "stalled")))
+
+
+def _count(v: object) -> bool:
+    return isinstance(v, (int, np.integer)) and bool(v >= 0)
+
+
+def _check(ok: bool, what: str, v: object) -> None:
+    if not ok:
+        raise ParameterError(f"{what}, got {v!r}")
+
+
+@dataclass(frozen=True)
+class StopRule:
+    """The stop settings of a solve: ``tol`` (length units), ``max_iter``, ``stall_tol`` (radians),
+    ``patience`` (iterations without a new best; ``None``: never), ``window`` and
+    ``progress_tol`` (the *slow* test); see the module's table for what each decides."""
+
+    tol: float = 1e-3
+    max_iter: int = 200
+    stall_tol: float = 1e-12
+    patience: int | None = 20
+    window: int = 10
+    progress_tol: float = 1e-4
+
+    def __post_init__(self) -> None:
+        _check(isinstance(self.tol, (int, float)) and math.isfinite(self.tol) and self.tol > 0,
+               "tol must be a positive finite number", self.tol)
+        _check(_count(self.max_iter), "max_iter must be a non-negative integer", self.max_iter)
+        _check(_count(self.window), "window must be a non-negative integer", self.window)
+        _check(self.patience is None or _count(self.patience), "patience must be None or a non-negative integer",
+               self.patience)
+        _check(isinstance(self.stall_tol, (int, float)) and self.stall_tol >= 0, "stall_tol must be a number >= 0",
+               self.stall_tol)
+        _check(isinstance(self.progress_tol, (int, float)) and self.progress_tol >= 0,
+               "progress_tol must be a number >= 0", self.progress_tol)
+
+    # -- one solve, Python floats ------------------------------------------------------------------
+    def before_step(self, err: float, it: int, beyond: bool) -> Reason | None:
+        """``converged``, ``max_iter``/``unreachable`` at the iteration limit, or ``None`` (step on)."""
+        if err < self.tol:
+            return "converged"
+        if it >= self.max_iter:
+            return "unreachable" if beyond else "max_iter"
+        return None
+
+    def after_step(self, err: float, err_ago: float, gap: float, beyond: bool, since_best: int, moved: float,
+                   q: Sequence[float], bounds: Bounds | None, err0: float) -> Reason | None:
+        """The reason to stop after a step, or ``None``.
+
+        ``err_ago`` is ``|e_{k−window}|`` (``inf`` while ``k < window``), ``since_best`` the
+        iterations since the last new best, ``moved`` ``|Δθ|`` of this step, ``q`` the pose and
+        ``bounds`` its joint limits ``(lower, upper)`` (``None`` without limits; :func:`at_limit`
+        is evaluated only when a test needs it).
+        """
+        if not math.isfinite(err):
+            return "numerical"
+        if err < self.tol:
+            return None
+        slow = err_ago - err <= self.progress_tol * err
+        if beyond and (err - gap < self.tol or slow):
+            return "unreachable"
+        if slow and bounds is not None and at_limit(q, *bounds):
+            return "limits"
+        still = moved <= self.stall_tol * STILL_CAP and moved <= self.stall_tol * (1.0 + math.hypot(*q))
+        if still or (self.patience is not None and since_best >= self.patience):
+            return stuck(beyond, bounds is not None and at_limit(q, *bounds), err, err0)
+        return None
+
+    # -- many targets, arrays ----------------------------------------------------------------------
+    def before_step_many(self, err: Array, it: int, beyond: Bools) -> Reasons:
+        """:meth:`before_step` per target (:data:`GO_ON` where it steps on)."""
+        out = np.full(err.shape, GO_ON, dtype="<U11")
+        if it >= self.max_iter:
+            out[:] = np.where(beyond, "unreachable", "max_iter")
+        out[err < self.tol] = "converged"
+        return out
+
+    def after_step_many(self, err: Array, err_ago: Array, gap: Array, beyond: Bools, since_best: NDArray[np.int64],
+                        moved: Array, q_norm: Array, held: Bools, err0: Array) -> Reasons:
+        """:meth:`after_step` per target (``q_norm = |θ|``, ``held`` the at-limit flags, all
+        ``False`` without limits); :data:`GO_ON` where the target iterates on."""
+        finite = np.isfinite(err)
+        live = finite & ~(err < self.tol)
+        slow = err_ago - err <= self.progress_tol * err
+        out = np.where(finite, GO_ON, "numerical").astype("<U11")
+        far = live & beyond & ((err - gap < self.tol) | slow)
+        out[far] = "unreachable"
+        live &= ~far
+        lim = live & slow & held
+        out[lim] = "limits"
+        live &= ~lim
+        still = (moved <= self.stall_tol * STILL_CAP) & (moved <= self.stall_tol * (1.0 + q_norm))
+        tired = still | (since_best >= self.patience if self.patience is not None else False)
+        end = live & tired
+        out[end] = stuck_many(beyond, held, err, err0)[end]
+        return out
