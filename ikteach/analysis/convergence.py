@@ -24,7 +24,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..errors import ParameterError
-from ..ik.solve import IKResult
+from ..ik.result import IKResult
 
 Array = NDArray[np.float64]
 
