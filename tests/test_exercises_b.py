@@ -101,3 +101,121 @@ def test_returning_none_is_explained():
     assert not res and "None" in res.hint
     res = ex.check_dls(lambda J, e, lam: np.linalg.solve(J @ J.T + lam**2 * np.eye(J.shape[0]), e), quiet=True)
     assert not res and "multiply by Jᵀ" in res.hint
+
+
+# -- every hint branch of the checkers of notebooks 6–10 is reached by some wrong answer ---------------
+def _nullspace_half(J, e, phi):
+    P = np.linalg.pinv(J)
+    return P @ e + 0.5 * (phi - P @ (J @ phi))
+
+
+def _blend_wobble(n, a, b, r):
+    w = S.blend_weights(n, a, b, r)
+    w[a + 1:a + r] = w[a + 1:a + r][::-1].copy()
+    return w
+
+
+def _blend_linear(n, a, b, r):
+    f = np.arange(n, dtype=float)
+    return np.minimum(np.clip((f - a) / r, 0, 1), np.clip((b - f) / r, 0, 1))
+
+
+def _dist(p, t):
+    return float(np.linalg.norm(t - p))
+
+
+def _central_in_place(f, q, h):
+    J = S.central_difference(f, q.copy(), h)
+    q[0] += 1.0
+    return J
+
+
+def _success_nan(e, t):
+    return float("nan") if np.isnan(e).any() else 100.0 * float(np.mean(e < t))
+
+
+BRANCHES = [
+    ("check_dls", lambda J, e, lam: -S.dls(J, e, lam), "sign is flipped"),
+    ("check_dls", lambda J, e, lam: J.T @ e, "that is Jᵀ e"),
+    ("check_dls", lambda J, e, lam: 2 * S.dls(J, e, lam), "differs from Jᵀ(JJᵀ+λ²I)⁻¹e"),
+    ("check_dls", lambda J, e, lam: np.linalg.solve(J @ J.T + lam**2 * np.eye(J.shape[0]), e), "multiply by Jᵀ"),
+    ("check_manipulability", lambda J: np.linalg.cond(J), "condition number"),
+    ("check_manipulability", lambda J: np.linalg.svd(J, compute_uv=False).sum(), "added the singular values"),
+    ("check_manipulability", lambda J: 2 * S.manipulability(J) + 1, "expected sqrt(det(J Jᵀ))"),
+    ("check_nullspace_step", lambda J, e, phi: np.linalg.pinv(J) @ e, "φ has no effect"),
+    ("check_nullspace_step", lambda J, e, phi: J.T @ e, "J Δθ should equal e"),
+    ("check_nullspace_step", _nullspace_half, "reaches the target but differs"),
+    ("check_blend_weights", lambda n, a, b, r: 2 * S.blend_weights(n, a, b, r), "between 0"),
+    ("check_blend_weights", lambda n, a, b, r: 0.5 * S.blend_weights(n, a, b, r), "must be 1 from"),
+    ("check_blend_weights", _blend_wobble, "must rise"),
+    ("check_blend_weights", _blend_linear, "not smooth"),
+    ("check_reachable", lambda p, t, r: "yes", "return True or False"),
+    ("check_reachable", lambda p, t, r: _dist(p, t) < r, "use ≤, not <"),
+    ("check_reachable", lambda p, t, r: bool(np.sum((t - p) ** 2) <= r), "squared distance"),
+    ("check_reachable", lambda p, t, r: bool(np.linalg.norm(t) <= r), "not from the origin"),
+    ("check_reachable", lambda p, t, r: _dist(p, t) >= r, "wrong way round"),
+    ("check_reachable", lambda p, t, r: abs(_dist(p, t) - 0.999 * r) > 1e-9 and _dist(p, t) <= r,
+     "is reachable; yours says no"),
+    ("check_reachable", lambda p, t, r: _dist(p, t) <= 1.02 * r, "is NOT reachable; yours says it is"),
+    ("check_step_converges", lambda s: s < 2, "does not move towards the target"),
+    ("check_step_converges", lambda s: 0.5 < s < 2, "it converges iff that is below 1"),
+    ("check_success_rate", lambda e, t: "50 %", "return one number"),
+    ("check_success_rate", _success_nan, "NaN error made your result NaN"),
+    ("check_success_rate", lambda e, t: 100.0 * float(np.mean(e[np.isfinite(e)] < t)), "left the NaN"),
+    ("check_success_rate", lambda e, t: 42.0, "the success rate is"),
+    ("check_ranking", lambda rows: 5, "return a list of method names"),
+    ("check_ranking", lambda rows: sorted(rows, key=lambda r: (-r[1], r[2])), "not the rows"),
+    ("check_ranking", lambda rows: [m for m, _, _ in sorted(rows, key=lambda r: -r[1])], "ordered by time"),
+    ("check_ranking", lambda rows: [r[0] for r in rows], "expected"),
+    ("check_central_difference", _central_in_place, "changed q in place"),
+    ("check_central_difference", lambda f, q, h: -S.central_difference(f, q, h), "sign is flipped"),
+    ("check_central_difference", lambda f, q, h: S.central_difference(f, q, h) + 1, "the exact derivative"),
+    ("check_update_degrees", lambda th, d: np.radians(th) + d, "must stay in degrees"),
+    ("check_update_degrees", lambda th, d: np.degrees(d), "returned only the step"),
+    ("check_update_degrees", lambda th, d: th - np.degrees(d), "expected theta_deg + degrees"),
+]
+
+
+@pytest.mark.parametrize("name, wrong, words", BRANCHES, ids=[f"{b[0]}-{b[2][:24]}" for b in BRANCHES])
+def test_hint_branch(name, wrong, words):
+    res = getattr(ex, name)(wrong, quiet=True)
+    assert not res
+    assert words in res.hint, res.hint
+
+
+MODULES = ("damping", "whole_body", "interactive", "benchmark", "mistakes")
+
+
+def _hint_sites():
+    """``(file, line)`` of every ``raise Hint(...)`` in the checker modules of notebooks 6–10."""
+    import ast
+    import importlib
+
+    sites = set()
+    for mod in MODULES:
+        path = importlib.import_module(f"ikteach.course.exercises.{mod}").__file__
+        tree = ast.parse(open(path, encoding="utf-8").read())
+        for node in ast.walk(tree):
+            if (isinstance(node, ast.Raise) and isinstance(node.exc, ast.Call)
+                    and getattr(node.exc.func, "id", "") == "Hint"):
+                sites.add((path, node.exc.lineno))
+    return sites
+
+
+def test_every_hint_branch_is_reached():
+    from ikteach.course.exercises import _check
+
+    for name, right in [(c[0], c[1]) for c in CASES]:
+        getattr(ex, name)(right, quiet=True)
+        getattr(ex, name)(lambda *a: (_ for _ in ()).throw(NotImplementedError()), quiet=True)
+    for c in CASES:
+        for wrong, _ in c[2:]:
+            getattr(ex, c[0])(wrong, quiet=True)
+    for name, wrong, _ in BRANCHES:
+        getattr(ex, name)(wrong, quiet=True)
+    ex.check_dls(lambda J, e, lam: None, quiet=True)
+    sites = _hint_sites()
+    assert len(sites) >= 50
+    missed = sorted(s for s in sites if s not in _check.RAISED)
+    assert not missed, "hint branches no wrong answer reaches: " + ", ".join(
+        f"{p.rsplit('/', 1)[-1]}:{n}" for p, n in missed)

@@ -18,26 +18,49 @@ def _bool(raw: Any, what: str) -> bool:
     raise Hint(f"return True or False ({what}), got {type(raw).__name__} {raw!r}")
 
 
+#: (fraction of the reach, reachable?) for the targets check_reachable tries
+_REACH_CASES = ((0.5, True), (0.999, True), (1.0, True), (1.01, False), (3.0, False))
+
+
+def _reach_rules(pivot: np.ndarray, targets: list[np.ndarray], reach: float) -> dict[str, list[bool]]:
+    """What typical wrong rules answer for the targets (to name the mistake from the answers)."""
+    d = [float(np.linalg.norm(t - pivot)) for t in targets]
+    return {
+        "strict": [x < reach for x in d],
+        "squared": [x * x <= reach for x in d],
+        "origin": [float(np.linalg.norm(t)) <= reach for t in targets],
+        "reversed": [x >= reach for x in d],
+    }
+
+
+_REACH_HINTS = {
+    "strict": "a target exactly at the reach is reachable (the chain stretched out): use ≤, not <",
+    "squared": "you compared the squared distance |d|² with the reach (a length with a length²): compare "
+               "|target − pivot| with the reach, or |d|² with reach²",
+    "origin": "measure the distance from the pivot, |target − pivot|, not from the origin",
+    "reversed": "your answers are the wrong way round: a target is reachable when it is NOT farther than the reach",
+}
+
+
 def check_reachable(fn: Callable[..., Any], quiet: bool = False) -> Check:
     """``fn(pivot, target, reach) → bool``: ``|target − pivot| ≤ reach``."""
 
     def run() -> str:
         pivot = np.array([1.0, 2.0, -0.5])
         d = np.array([0.6, 0.0, 0.8])
-        for frac, want in [(0.5, True), (0.999, True), (1.0, True), (1.01, False), (3.0, False)]:
-            target = pivot + frac * 2.0 * d
-            got = _bool(call(fn, pivot.copy(), target.copy(), 2.0), "is the target within reach?")
-            if got == want:
-                continue
-            if frac == 1.0:
-                raise Hint("a target exactly at the reach is reachable (the chain stretched out): use ≤, not <")
-            if np.linalg.norm(target) <= 2.0 and not want or (np.linalg.norm(target) > 2.0 and want):
-                raise Hint("measure the distance from the pivot, |target − pivot|, not from the origin")
-            if want:
-                raise Hint(f"a target at {frac:g} × reach from the pivot is reachable; yours says no "
-                           "(is the comparison the wrong way round, or did you compare |d|² with the reach?)")
-            raise Hint(f"a target at {frac:g} × reach from the pivot is NOT reachable; yours says it is")
-        return "distance from the pivot compared with the reach (≤), five cases"
+        reach = 2.0
+        targets = [pivot + frac * reach * d for frac, _ in _REACH_CASES]
+        got = [_bool(call(fn, pivot.copy(), t.copy(), reach), "is the target within reach?") for t in targets]
+        want = [w for _, w in _REACH_CASES]
+        if got == want:
+            return "distance from the pivot compared with the reach (≤), five cases"
+        for rule, answers in _reach_rules(pivot, targets, reach).items():
+            if got == answers:
+                raise Hint(_REACH_HINTS[rule])
+        frac, w = next((c for c, g in zip(_REACH_CASES, got, strict=True) if g != c[1]))
+        if w:
+            raise Hint(f"a target at {frac:g} × reach from the pivot is reachable; yours says no")
+        raise Hint(f"a target at {frac:g} × reach from the pivot is NOT reachable; yours says it is")
 
     return verdict("check_reachable", run, quiet)
 

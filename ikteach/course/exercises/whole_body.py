@@ -43,8 +43,10 @@ def check_nullspace_step(fn: Callable[..., Any], quiet: bool = False) -> Check:
 
 def check_blend_weights(fn: Callable[..., Any], quiet: bool = False) -> Check:
     """``fn(n_frames, start, stop, ramp) → w``: 0 outside ``(start, stop)``, rising over ``ramp``
-    frames to 1, holding 1, falling back to 0 at ``stop``; smooth (any monotone ramp with
-    ``w[start] = 0``, ``w[start + ramp] = 1`` passes; the library uses ``3u² − 2u³``)."""
+    frames to 1, holding 1, falling back to 0 at ``stop``; smooth: the ramps start and end with
+    zero slope, so the reach eases in and out (any monotone ramp with ``w[start] = 0``,
+    ``w[start + ramp] = 1`` whose first and last steps are under half the mean step ``1/ramp``
+    passes, e.g. ``3u² − 2u³`` as the library uses, or ``(1 − cos πu)/2``)."""
 
     def run() -> str:
         for n, a, b, r in [(100, 20, 80, 10), (60, 0, 60, 15), (50, 5, 30, 3)]:
@@ -62,6 +64,12 @@ def check_blend_weights(fn: Callable[..., Any], quiet: bool = False) -> Check:
                 raise Hint("the ramp in must rise and the ramp out must fall, without wobbles")
             if np.any(np.abs(np.diff(w)) > 0.999):
                 raise Hint("w jumps from 0 to 1 in one frame: spread the change over ramp frames")
-        return "zero outside the stretch, one in the middle, monotone ramps in and out"
+            steps = np.diff(np.r_[w, 0.0])          # w is 0 after the clip, too
+            ends = np.abs(steps[[a, a + r - 1, b - r, b - 1]])
+            if r >= 10 and np.any(ends > 0.5 / r):
+                raise Hint("your ramp is not smooth: it starts and stops with a kink (a linear ramp's slope "
+                           "jumps from 0 to 1/ramp). Ease in and out, e.g. u = (frame − start)/ramp, "
+                           "w = 3u² − 2u³, whose slope is 0 at both ends")
+        return "zero outside the stretch, one in the middle, smooth monotone ramps in and out"
 
     return verdict("check_blend_weights", run, quiet)
