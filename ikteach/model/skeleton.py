@@ -308,7 +308,11 @@ class Motion:
     source: str | None = None
 
     def __post_init__(self) -> None:
-        f = _check_theta(self.skeleton, self.frames)
+        fr = self.frames
+        # A read-only float64 array (what the file readers hand over) is kept as it is: a clip of a
+        # million frames is not copied a second time. Anything else is copied (the caller keeps theirs).
+        keep = isinstance(fr, np.ndarray) and fr.dtype == np.float64 and not fr.flags.writeable
+        f = fr if keep and fr.shape[-1:] == (self.skeleton.n_dof,) else _check_theta(self.skeleton, fr)
         if f.ndim != 2:
             raise ValueError(f"Motion frames must be (n_frames, n_dof), got {f.shape}")
         f.setflags(write=False)
