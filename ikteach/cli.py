@@ -29,11 +29,12 @@ from typing import Any
 
 import numpy as np
 
-from .errors import IKTeachError, InputError
+from .errors import FrameIndexError, IKFileError, IKTeachError, InputError
 from .io.amc import load_amc
 from .io.asf import load_asf
 from .io.bundled import default_paths, load_default
 from .io.bvh import load_bvh
+from .kinematics.clip import clip_bounds
 from .kinematics.fk import forward_kinematics
 from .model.skeleton import Motion, Pose, Skeleton
 
@@ -92,6 +93,8 @@ def load_inputs(file: str | None, amc: str | None = None, scale: float = 1.0) ->
 
 def frame_index(motion: Motion, number: int | None) -> int:
     """0-based index of the frame whose *file* frame number is ``number`` (``None``: the first)."""
+    if motion.n_frames == 0:
+        raise FrameIndexError(f"the motion has no frames, so no frame {number if number is not None else 1}")
     if number is None:
         return 0
     assert motion.frame_numbers is not None
@@ -175,13 +178,29 @@ def _args_info(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", action="store_true", help="print one JSON object")
 
 
-def _cmd_info(args: argparse.Namespace) -> int:
-    ld = load_inputs(args.file, args.amc, args.scale)
+def _finite_or_error(file: str, what: str, *arrays: np.ndarray) -> None:
+    """No nan/inf is ever printed: a non-finite result is an error naming the file."""
+    if not all(np.isfinite(a).all() for a in arrays):
+        raise IKFileError(file, None, f"{what} is not finite (the values in the file overflow 64-bit floats)")
+
+
+def _bounds(ld: Loaded) -> tuple[np.ndarray, np.ndarray, str]:
+    """The bounding box over all frames (in blocks: a fixed memory budget), or of the rest pose."""
     sk, motion = ld.skeleton, ld.motion
-    fk = forward_kinematics(sk, motion if motion is not None else sk.rest_pose())
-    lo, hi = fk.bounding_box()
+    if motion is None or motion.n_frames == 0:
+        lo, hi = forward_kinematics(sk, sk.rest_pose()).bounding_box()
+        over = "rest pose"
+    else:
+        lo, hi = clip_bounds(sk, motion.frames)
+        over = "all frames"
+    _finite_or_error(ld.amc or ld.file, "the bounding box", lo, hi)
+    return lo, hi, over
+
+
+def _info_dict(ld: Loaded, lo: np.ndarray, hi: np.ndarray, over: str) -> dict[str, Any]:
+    sk, motion = ld.skeleton, ld.motion
     n_rot = int(np.count_nonzero(sk.dof_is_rot))
-    info: dict[str, Any] = {
+    return {
         "file": ld.file,
         "format": ld.fmt,
         "name": sk.name,
@@ -195,10 +214,17 @@ def _cmd_info(args: argparse.Namespace) -> int:
         "frames": None if motion is None else motion.n_frames,
         "frame_time": None if motion is None else motion.frame_time,
         "duration": None if motion is None else motion.n_frames * motion.frame_time,
-        "bounding_box": {"min": _vec(lo), "max": _vec(hi), "over": "rest pose" if motion is None else "all frames"},
+        "bounding_box": {"min": _vec(lo), "max": _vec(hi), "over": over},
         "hierarchy": [{"bone": b.name, "parent": b.parent, "depth": sk.depth(b.name), "dof": list(b.dof)}
                       for b in sk.bones],
     }
+
+
+def _cmd_info(args: argparse.Namespace) -> int:
+    ld = load_inputs(args.file, args.amc, args.scale)
+    sk, motion = ld.skeleton, ld.motion
+    lo, hi, over = _bounds(ld)
+    info = _info_dict(ld, lo, hi, over)
     if args.json:
         print_json(info)
         return 0
@@ -207,14 +233,17 @@ def _cmd_info(args: argparse.Namespace) -> int:
     print(f"file:      {ld.file} ({ld.fmt.upper()})")
     print(f"name:      {sk.name}")
     print(f"bones:     {sk.n_bones}")
-    print(f"DOF:       {sk.n_dof} ({n_rot} rotational, {sk.n_dof - n_rot} translational)")
+    print(f"DOF:       {sk.n_dof} ({info['rotational_dof']} rotational, {info['translational_dof']} translational)")
     print(f"units:     {unit_text}")
     if motion is None:
         print("frames:    - (no motion; give --amc AMC)")
+    elif motion.n_frames == 0:
+        print(f"motion:    {info['motion']}")
+        print("frames:    0 (a skeleton without motion)")
     else:
         print(f"motion:    {info['motion']}")
         print(f"frames:    {motion.n_frames} ({1.0 / motion.frame_time:g} fps, {info['duration']:.3f} s)")
-    print(f"bounding box ({info['bounding_box']['over']}):")
+    print(f"bounding box ({over}):")
     print("  min " + " ".join(f"{v:12.6g}" for v in lo))
     print("  max " + " ".join(f"{v:12.6g}" for v in hi))
     print("hierarchy:")
@@ -237,11 +266,22 @@ def _args_fk(p: argparse.ArgumentParser) -> None:
     out.add_argument("--csv", action="store_true", help="print CSV: bone,x,y,z")
 
 
+def _fk_pose(ld: Loaded, number: int | None) -> tuple[Pose, int | None]:
+    """The frame to show; for a motion of zero frames the rest pose (and no ``--frame``)."""
+    if ld.motion is not None and ld.motion.n_frames == 0:
+        if number is not None:
+            raise FrameIndexError(f"{ld.amc or ld.file}: there is no frame {number}: the motion has 0 frames "
+                                  f"(a skeleton without motion); leave out --frame for the rest pose")
+        return ld.skeleton.rest_pose(), None
+    return start_pose(ld, number)
+
+
 def _cmd_fk(args: argparse.Namespace) -> int:
     ld = load_inputs(args.file, args.amc, args.scale)
     sk = ld.skeleton
-    pose, frame = start_pose(ld, args.frame)
+    pose, frame = _fk_pose(ld, args.frame)
     fk = forward_kinematics(sk, pose)
+    _finite_or_error(ld.amc or ld.file, "forward kinematics", fk.start, fk.end)
     if args.json:
         print_json({
             "file": ld.file, "amc": ld.amc, "format": ld.fmt, "frame": frame, "units": units_of(sk),
@@ -468,6 +508,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(args._run(args))
     except (IKTeachError, ValueError) as exc:
         print(f"ikteach: error: {exc}", file=sys.stderr)
+        return EXIT_USER_ERROR
+    except MemoryError:
+        print("ikteach: error: not enough memory for this file (try a machine with more memory, or a shorter "
+              "clip)", file=sys.stderr)
         return EXIT_USER_ERROR
     except BrokenPipeError:  # e.g. `ikteach fk ... | head`
         return 0

@@ -66,8 +66,10 @@ def test_info_json_is_one_object(capsys) -> None:
     assert [h["bone"] for h in obj["hierarchy"]] == sk.names
     fk = ikteach.forward_kinematics(sk, motion)
     lo, hi = fk.bounding_box()
-    np.testing.assert_allclose(obj["bounding_box"]["min"], lo)
-    np.testing.assert_allclose(obj["bounding_box"]["max"], hi)
+    # info computes the box block by block (kinematics/clip.py): equal up to round-off of the size
+    size = float(np.max(hi - lo))
+    np.testing.assert_allclose(obj["bounding_box"]["min"], lo, rtol=1e-12, atol=1e-12 * size)
+    np.testing.assert_allclose(obj["bounding_box"]["max"], hi, rtol=1e-12, atol=1e-12 * size)
 
 
 def test_info_real_asf_with_amc_and_bvh(capsys) -> None:

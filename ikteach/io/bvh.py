@@ -97,6 +97,7 @@ class BvhJoint:
     offset_line: int
     channels: tuple[str, ...]
     end_site: Vec3 | None = None
+    end_line: int = 0
 
 
 @dataclass(frozen=True)
@@ -238,9 +239,9 @@ def _end_site(tk: _Tokens, keyword: Token, joint: BvhJoint) -> BvhJoint:
     tk.expect("{", " after End Site")
     if joint.end_site is not None:
         raise IKFileError(tk.path, keyword.line, f"joint {joint.name!r} has two End Sites")
-    off, _ = _offset(tk, f"End Site of {joint.name}")
+    off, line = _offset(tk, f"End Site of {joint.name}")
     tk.expect("}", f" closing the End Site of {joint.name!r}")
-    return replace(joint, end_site=off)
+    return replace(joint, end_site=off, end_line=line)
 
 
 def _parse_hierarchy(tk: _Tokens) -> list[BvhJoint]:
@@ -292,7 +293,7 @@ def _check_extent(path: Path, joints: list[BvhJoint], scale: float) -> float:
     pose. A file whose bound reaches :data:`LIMIT` is refused at the OFFSET that crosses it."""
     total = 0.0
     for j in joints:
-        for vec, line in ((j.offset, j.offset_line), (j.end_site, j.offset_line)):
+        for vec, line in ((j.offset, j.offset_line), (j.end_site, j.end_line)):
             if vec is None:
                 continue
             total += scale * math.hypot(*vec)  # hypot: no overflow of the squares (1e200² = inf)
