@@ -50,6 +50,19 @@ class IKFileError(IKTeachError, ValueError):
         super().__init__(f"{where}: {problem}")
 
 
+class IKFileWarning(UserWarning):
+    """A file was read, but something in it had to be assumed or repaired (a unit word where the
+    format has a number, a bone missing from a frame, ...). Same attributes and message shape as
+    :class:`IKFileError`: ``path:line: problem``."""
+
+    def __init__(self, path: str | Path | None, line: int | None, problem: str) -> None:
+        self.path = str(path) if path is not None else "<string>"
+        self.line = line
+        self.problem = problem
+        where = f"{self.path}:{line}" if line is not None else self.path
+        super().__init__(f"{where}: {problem}")
+
+
 class FrameIndexError(IKTeachError, IndexError):
     """A frame index outside a clip (``motion.pose(i)``); the message gives the valid range."""
 
