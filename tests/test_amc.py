@@ -69,9 +69,11 @@ def test_scale_applies_to_root_translation_only(data) -> None:
 
 
 def test_radians_header_and_missing_bones_stay_zero(tmp_path, data) -> None:
+    """Without ``:FULLY-SPECIFIED`` a bone left out of a frame is at its rest value 0 (the
+    ``:FULLY-SPECIFIED`` case, where it keeps the previous frame's value, is tested below)."""
     sk = ikteach.load_asf(data / "asf/09-run.asf")
     p = tmp_path / "r.amc"
-    p.write_text(":FULLY-SPECIFIED\n:RADIANS\n7\nlfemur 0.1 0.2 0.3\nroot 1 2 3 0.5 0 0\n8\nltibia 1.5\n")
+    p.write_text(":RADIANS\n7\nlfemur 0.1 0.2 0.3\nroot 1 2 3 0.5 0 0\n8\nltibia 1.5\n")
     m = ikteach.load_amc(p, sk)
     assert list(m.frame_numbers) == [7, 8]
     assert m.pose(0)["lfemur", "ry"] == pytest.approx(0.2)
@@ -79,6 +81,28 @@ def test_radians_header_and_missing_bones_stay_zero(tmp_path, data) -> None:
     assert m.pose(1)["ltibia", "rx"] == pytest.approx(1.5)
     assert m.pose(1)["lfemur", "rx"] == 0.0
     assert np.count_nonzero(m.frames[1]) == 1
+
+
+def test_fully_specified_missing_bone_warns_keeps_previous_value_or_strict_error(tmp_path, data) -> None:
+    sk = ikteach.load_asf(data / "asf/09-run.asf")
+    p = tmp_path / "r.amc"
+    p.write_text(":FULLY-SPECIFIED\n:RADIANS\n7\nlfemur 0.1 0.2 0.3\nroot 1 2 3 0.5 0 0\n8\nltibia 1.5\n")
+    with pytest.warns(ikteach.IKFileWarning) as rec:
+        m = ikteach.load_amc(p, sk)
+    msgs = [str(w.message) for w in rec]
+    # frame 7 (line 3) is the first frame: its missing bones stay at 0; frame 8 (line 6) keeps frame 7's values
+    first = [x for x in msgs if x.startswith(f"{p}:3: frame 7 has no line for bone(s) ")]
+    assert len(first) == 1 and "lowerback" in first[0] and "rest value 0" in first[0], msgs
+    assert "lfemur" not in first[0] and "root," not in first[0]
+    second = [x for x in msgs if x.startswith(f"{p}:6: frame 8 has no line for bone(s) root, ")]
+    assert len(second) == 1 and "lfemur" in second[0] and "previous frame" in second[0], msgs
+    assert m.pose(1)["ltibia", "rx"] == pytest.approx(1.5)
+    assert m.pose(1)["lfemur", "ry"] == pytest.approx(0.2)
+    assert m.pose(1)["root", "rx"] == pytest.approx(0.5)
+    np.testing.assert_array_equal(np.delete(m.frames[1], sk.dof_index("ltibia", "rx")),
+                                  np.delete(m.frames[0], sk.dof_index("ltibia", "rx")))
+    with pytest.raises(ikteach.IKFileError, match="r.amc:3: frame 7 has no line for bone"):
+        ikteach.load_amc(p, sk, strict=True)
 
 
 def test_pose_out_of_range_frame_raises(data) -> None:
