@@ -11,7 +11,8 @@ radians.
 
 The reader is three steps, each in its own module: the tokenizer (``asf_tokens``: lines →
 sections), one parser per section (``asf_sections``: section → typed record of
-``asf_records``), and the linking step (``asf_link``: records → :class:`Skeleton`). Reference: Acclaim ASF/AMC format (Lander 1998;
+``asf_records``), and the linking step (``asf_link``: records → :class:`Skeleton`).
+Reference: Acclaim ASF/AMC format (Lander 1998;
 http://research.cs.wisc.edu/graphics/Courses/cs-838-1999/Jeff/ASF-AMC.html).
 """
 
