@@ -6,6 +6,7 @@ Subcommands::
     ikteach fk [ASF [AMC] | BVH] [--frame N] [--scale S] [--json | --csv]
     ikteach solve [ASF | BVH] [--amc AMC --frame N] [--scale S] --start B --end B --target X Y Z
                   [--method M --step S --tol T --max-iter N --lam L --limits] [--json]
+    ikteach course [FOLDER] [--asf ASF [--amc AMC]] [--scale S] [--force]
 
 With no file, the bundled humanoid and its motion are used. ``--json`` prints exactly one JSON
 object on stdout. Problems (a bad file, a bone or frame that does not exist) are printed to stderr
@@ -452,6 +453,36 @@ def _cmd_play(args: argparse.Namespace) -> int:
     return 0
 
 
+# -- course (the notebooks, for people who installed the package) --------------------------------
+
+
+def _args_course(p: argparse.ArgumentParser) -> None:
+    p.add_argument("folder", nargs="?", default="ikteach-course",
+                   help="where to put the notebooks (default ./ikteach-course; created if missing)")
+    p.add_argument("--asf", help="the class's skeleton (.asf or .bvh): copied into FOLDER/data, and the "
+                                 "printed command uses it")
+    p.add_argument("--amc", help="the class's motion (.amc) for --asf, copied likewise")
+    p.add_argument("--scale", type=float, help="IKTEACH_SCALE for the printed command (the course files: 0.4)")
+    p.add_argument("--force", action="store_true", help="replace course notebooks already in FOLDER")
+
+
+def _cmd_course(args: argparse.Namespace) -> int:
+    import importlib.util
+
+    from .course.copy import copy_course
+
+    if args.amc and not args.asf:
+        raise ValueError("--amc needs --asf (the skeleton the motion belongs to)")
+    done = copy_course(args.folder, asf=args.asf, amc=args.amc, scale=args.scale, force=args.force)
+    data = ", ".join(f"data/{p.name}" for p in done.data)
+    print(f"ikteach course: {len(done.notebooks)} notebooks and {data} copied into {done.folder}")
+    print("Open the course (from this folder) with:\n")
+    print(f"    {done.command}\n")
+    if importlib.util.find_spec("jupyterlab") is None:
+        print('JupyterLab is not installed here: pip install "ikteach[lab]" first.')
+    return 0
+
+
 # -- the table of subcommands ---------------------------------------------------------------------
 
 
@@ -472,6 +503,8 @@ COMMANDS: dict[str, Command] = {
     "reach": Command("solve IK and render the iterations as an animation (.gif, .html or .mp4)",
                      _args_reach, _cmd_reach),
     "play": Command("render a motion clip as an animation (.gif, .html or .mp4)", _args_play, _cmd_play),
+    "course": Command("copy the course notebooks (and the bundled skeleton) into a folder and say how to open "
+                      "them", _args_course, _cmd_course),
     "solve": Command("solve IK for one target: the final pose, end point, reason and error", _args_solve,
                      _cmd_solve),
 }

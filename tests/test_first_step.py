@@ -132,7 +132,8 @@ def test_a_missing_file_names_every_absolute_path_tried_and_the_working_folder(
         ikteach.course_setup()
     msg = str(info.value)
     assert "IKTEACH_ASF=data/missing.asf" in msg
-    assert f"tried {root.resolve() / 'data' / 'missing.asf'}, {root.resolve() / 'notebooks' / 'data' / 'missing.asf'}" in msg
+    first, second = root.resolve() / "data" / "missing.asf", root.resolve() / "notebooks" / "data" / "missing.asf"
+    assert f"tried {first}, {second}" in msg
     assert f"the working folder is {root / 'notebooks'}" in msg
     assert "started in" in msg
 
