@@ -6,21 +6,13 @@ humanoid), compute forward kinematics, build chains and Jacobians, and solve IK.
 
 from typing import TYPE_CHECKING, Any
 
+from .analysis.benchmark import BenchmarkRow, benchmark
+from .analysis.columns import dof_axes, with_all_rotations
+from .analysis.conditioning import condition_number, manipulability, singular_values
 from .analysis.convergence import ConvergenceOrder, convergence_order
-from .analysis.measures import (
-    BenchmarkRow,
-    DampingSweep,
-    TrackResult,
-    benchmark,
-    condition_number,
-    damping_sweep,
-    dof_axes,
-    manipulability,
-    random_reachable_targets,
-    singular_values,
-    track,
-    with_all_rotations,
-)
+from .analysis.damping import DampingSweep, damping_sweep
+from .analysis.targets import random_reachable_targets
+from .analysis.tracking import TrackResult, track
 from .course.setup import CourseSetup, course_setup
 from .errors import (
     BoneNameError,
@@ -44,8 +36,8 @@ from .ik.motion import (
     reach_in_motion,
     smoothstep,
 )
-from .ik.rules import METHODS, SOLVERS, SingularJacobianError, pinv_matrix
 from .ik.result import IKResult
+from .ik.rules import METHODS, SOLVERS, SingularJacobianError, pinv_matrix
 from .ik.solve import solve
 from .ik.step_size import overshoot, path_length, predicted_iterations
 from .ik.stopping import REASONS, Reason

@@ -6,7 +6,12 @@ import numpy as np
 import pytest
 
 import ikteach
-from ikteach.analysis import measures as A
+from ikteach.analysis.benchmark import benchmark
+from ikteach.analysis.columns import dof_axes, with_all_rotations
+from ikteach.analysis.conditioning import condition_number, manipulability, singular_values
+from ikteach.analysis.damping import damping_sweep
+from ikteach.analysis.targets import random_reachable_targets
+from ikteach.analysis.tracking import track
 
 
 @pytest.fixture(scope="module")
@@ -19,21 +24,21 @@ def arm():
 def test_manipulability_of_planar_arm_is_l1_l2_sin(arm, t2):
     sk, ch = arm
     J = ikteach.jacobian(sk, np.array([0.4, t2]), ch)[:2]
-    assert A.manipulability(J) == pytest.approx(0.8 * abs(np.sin(t2)), rel=1e-9)
-    assert A.manipulability(J) == pytest.approx(np.sqrt(np.linalg.det(J @ J.T)), rel=1e-6)
+    assert manipulability(J) == pytest.approx(0.8 * abs(np.sin(t2)), rel=1e-9)
+    assert manipulability(J) == pytest.approx(np.sqrt(np.linalg.det(J @ J.T)), rel=1e-6)
 
 
 def test_condition_number_grows_as_the_arm_stretches(arm):
     sk, ch = arm
-    c = [A.condition_number(ikteach.jacobian(sk, np.array([0.1, t]), ch)[:2]) for t in (1.0, 0.1, 0.01)]
+    c = [condition_number(ikteach.jacobian(sk, np.array([0.1, t]), ch)[:2]) for t in (1.0, 0.1, 0.01)]
     assert c[0] < c[1] < c[2]
     assert c[2] / c[1] == pytest.approx(10, rel=0.05)
-    assert A.condition_number(np.zeros((3, 4))) == float("inf")
-    assert A.manipulability(np.zeros((3, 4))) == 0.0
+    assert condition_number(np.zeros((3, 4))) == float("inf")
+    assert manipulability(np.zeros((3, 4))) == 0.0
 
 
 def test_singular_values_sorted():
-    s = A.singular_values(np.diag([1.0, 3.0, 2.0]))
+    s = singular_values(np.diag([1.0, 3.0, 2.0]))
     assert list(s) == [3.0, 2.0, 1.0]
 
 
@@ -41,7 +46,7 @@ def test_track_follows_a_reachable_path_and_records_everything(arm):
     sk, ch = arm
     ang = np.linspace(0.2, 1.0, 15)
     path = np.stack([1.2 * np.cos(ang), 1.2 * np.sin(ang), 0 * ang], axis=1)
-    tr = A.track(sk, np.array([0.3, 0.8]), ch, path, method="dls", iterations=20, lam=0.01)
+    tr = track(sk, np.array([0.3, 0.8]), ch, path, method="dls", iterations=20, lam=0.01)
     assert tr.theta.shape == (15, 2) and tr.error.shape == (15,)
     assert tr.error.max() < 1e-3
     assert np.all(np.isfinite(tr.cond)) and np.all(tr.manip > 0)
@@ -56,7 +61,7 @@ def test_damping_sweep_trades_error_for_jitter(arm):
     r = np.concatenate([1.0 + 0.9 * s, 1.9 - 0.9 * s])
     a = np.concatenate([0.5 + 0.3 * s, 0.8 - 0.3 * s])
     path = np.stack([r * np.cos(a), r * np.sin(a), 0 * r], axis=1)
-    sw = A.damping_sweep(sk, np.array([0.2, 1.5]), ch, path, [1e-4, 1e-2, 1.0], iterations=1)
+    sw = damping_sweep(sk, np.array([0.2, 1.5]), ch, path, [1e-4, 1e-2, 1.0], iterations=1)
     assert sw.lams.shape == sw.mean_error.shape == sw.jitter.shape == (3,)
     assert sw.jitter[0] > sw.jitter[-1]
     assert sw.mean_error[-1] > sw.mean_error[1]
@@ -65,18 +70,18 @@ def test_damping_sweep_trades_error_for_jitter(arm):
 def test_random_reachable_targets_are_reached_and_seeded():
     cs = ikteach.course_setup()
     ch = cs.chain
-    T = A.random_reachable_targets(cs.sk, cs.pose, ch, 5, seed=3)
+    T = random_reachable_targets(cs.sk, cs.pose, ch, 5, seed=3)
     assert T.shape == (5, 3)
-    assert np.array_equal(T, A.random_reachable_targets(cs.sk, cs.pose, ch, 5, seed=3))
-    assert not np.array_equal(T, A.random_reachable_targets(cs.sk, cs.pose, ch, 5, seed=4))
+    assert np.array_equal(T, random_reachable_targets(cs.sk, cs.pose, ch, 5, seed=3))
+    assert not np.array_equal(T, random_reachable_targets(cs.sk, cs.pose, ch, 5, seed=4))
     for t in T:
         assert ikteach.solve(cs.sk, cs.pose, t, chain=ch, method="lm", max_iter=300, tol=1e-4 * ch.reach).success
 
 
 def test_benchmark_rows(arm):
     sk, ch = arm
-    T = A.random_reachable_targets(sk, np.zeros(2), ch, 30, seed=1)
-    rows = A.benchmark(sk, np.array([0.1, 0.5]), ch, T, ["lm", "transpose", "ccd"], sample={"ccd": 10},
+    T = random_reachable_targets(sk, np.zeros(2), ch, 30, seed=1)
+    rows = benchmark(sk, np.array([0.1, 0.5]), ch, T, ["lm", "transpose", "ccd"], sample={"ccd": 10},
                        max_iter=500, tol=1e-6)
     assert [r.method for r in rows] == ["lm", "transpose", "ccd"]
     assert rows[2].n == 10 and rows[0].n == 30
@@ -89,7 +94,7 @@ def test_benchmark_rows(arm):
 def test_dof_axes_rebuild_the_analytic_jacobian():
     cs = ikteach.course_setup()
     ch = cs.chain
-    a, p = A.dof_axes(cs.sk, cs.pose, ch)
+    a, p = dof_axes(cs.sk, cs.pose, ch)
     e = ikteach.forward_kinematics(cs.sk, cs.pose).end_of(ch.end)
     assert np.allclose(np.linalg.norm(a, axis=1), 1.0)
     assert np.allclose(np.cross(a, e - p).T, ikteach.jacobian(cs.sk, cs.pose, ch), atol=1e-12)
@@ -98,7 +103,7 @@ def test_dof_axes_rebuild_the_analytic_jacobian():
 def test_dof_axes_translation_columns():
     cs = ikteach.course_setup()
     ch = ikteach.Chain(cs.sk, start=cs.start, end=cs.end, root_translation=True)
-    a, p = A.dof_axes(cs.sk, cs.pose, ch)
+    a, p = dof_axes(cs.sk, cs.pose, ch)
     J = ikteach.jacobian(cs.sk, cs.pose, ch)
     tr = [j for j, (_, d) in enumerate(ch.dof_names) if d.startswith("t")]
     assert len(tr) == 3 and np.all(np.isnan(p[tr]))
@@ -108,7 +113,7 @@ def test_dof_axes_translation_columns():
 def test_with_all_rotations_keeps_fk_and_widens_the_chain():
     cs = ikteach.course_setup()
     ch = cs.chain
-    sk3 = A.with_all_rotations(cs.sk, ch.bones)
+    sk3 = with_all_rotations(cs.sk, ch.bones)
     ch3 = ikteach.Chain(sk3, start=ch.start, end=ch.end)
     assert ch3.n_dof == 3 * len([b for b in ch.bones if any(d.startswith("r") for d in cs.sk.bone(b).dof)])
     p3 = ikteach.Pose.from_dict(sk3, cs.pose.as_dict())

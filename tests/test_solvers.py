@@ -1,5 +1,5 @@
-"""Each Δθ rule equals its formula written out here, on random and rank-deficient J (DESIGN.md §2;
-Buss 2004, Buss & Kim 2005, Wampler 1986, Chan & Lawrence 1988, Sugihara 2011)."""
+"""Each Δθ rule equals its formula written out here, on random and rank-deficient J (Buss 2004,
+Buss & Kim 2005, Wampler 1986, Chan & Lawrence 1988, Sugihara 2011)."""
 
 from __future__ import annotations
 

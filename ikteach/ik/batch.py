@@ -32,7 +32,7 @@ from ..model.skeleton import Pose, Skeleton
 from .problem import IKProblem, ik_problem
 from .rules import SOLVERS, Rule
 from .step import rule_params
-from .stopping import GO_ON, StopRule, at_limit_many, improves_many
+from .stopping import GO_ON, Reasons, StopRule, at_limit_many, improves_many
 
 Array = NDArray[np.float64]
 BATCH_METHODS = tuple(name for name, rule in SOLVERS.items() if rule.damped)
@@ -123,26 +123,28 @@ class _BatchTrace:
         return np.asarray(~done)
 
 
-def damped_steps(rule: Rule, params: dict[str, object], J: Array, e: Array, e2: Array
-                 ) -> tuple[Array, NDArray[np.bool_]]:
+def damped_steps(rule: Rule, params: dict[str, object], J: Array, e: Array, e2: Array) -> tuple[Array, Reasons]:
     """``Δθ_n = J_nᵀ (J_n J_nᵀ + d_n I)⁻¹ e_n`` for every row, ``d_n`` the rule's damping of
-    ``|e_n|² = e2``; and which rows have a finite ``Δθ`` (a singular ``J_n J_nᵀ + d_n I``, possible
-    only with ``d_n = 0``, gives a non-finite row)."""
+    ``|e_n|² = e2``; and per row why no step can be taken: ``singular`` (``J_n J_nᵀ + d_n I``
+    exactly singular, possible only with ``d_n = 0``), ``numerical`` (``Δθ_n`` not finite), or
+    :data:`~ikteach.ik.stopping.GO_ON` -- the same reasons as :class:`ikteach.ik.step.JacobianStep`."""
     assert rule.damping is not None
     d = np.broadcast_to(np.asarray(rule.damping(e2, **params), dtype=float), e2.shape)
     A = np.matmul(J, J.transpose(0, 2, 1))
     A += d[:, None, None] * np.eye(A.shape[1])
+    why = np.full(len(e), GO_ON, dtype="<U11")
     try:
         y = np.linalg.solve(A, e[:, :, None])
     except np.linalg.LinAlgError:  # some row exactly singular: solve row by row
-        y = np.full(e[:, :, None].shape, np.nan)
+        y = np.zeros(e[:, :, None].shape)
         for n in range(len(A)):
             try:
                 y[n] = np.linalg.solve(A[n], e[n][:, None])
             except np.linalg.LinAlgError:
-                pass
+                why[n] = "singular"
     dq = np.matmul(J.transpose(0, 2, 1), y)[:, :, 0]
-    return dq, np.isfinite(dq).all(axis=1)
+    why[(why == GO_ON) & ~np.isfinite(dq).all(axis=1)] = "numerical"
+    return dq, why
 
 
 def iterate_many(problem: IKProblem, rule: Rule, params: dict[str, object], step: float,
@@ -165,8 +167,8 @@ def iterate_many(problem: IKProblem, rule: Rule, params: dict[str, object], step
         err = np.sqrt(e2)
         keep = trace.finish(act, stop.before_step_many(err, it, beyond[act]), err)
         act, e, e2, J = act[keep], e[keep], e2[keep], J[keep]
-        dq, ok = damped_steps(rule, params, J, e, e2)
-        trace.reason[act[~ok]] = "numerical"
+        dq, why = damped_steps(rule, params, J, e, e2)
+        ok = trace.finish(act, why, np.sqrt(e2))
         act, dq = act[ok], dq[ok]
         if not act.size:
             break

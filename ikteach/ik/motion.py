@@ -16,14 +16,14 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ..errors import ParameterError, TargetError
 from ..kinematics.chain import Chain
 from ..kinematics.fk import forward_kinematics
-from ..model.skeleton import Motion, Pose, Skeleton
+from ..model.skeleton import Motion, Pose, Skeleton, theta_of
 from .result import IKResult
 from .solve import solve
 
@@ -45,7 +45,7 @@ def blend_weights(n_frames: int, start: int, stop: int, ramp: int) -> Array:
     falling over the ``ramp`` frames before ``stop`` (``w[stop − ramp] = 1``, ``w[stop] = 0``).
     Needs ``0 ≤ start``, ``start + 2·ramp ≤ stop``, ``ramp ≥ 1``."""
     if ramp < 1 or start < 0 or start + 2 * ramp > stop:
-        raise ValueError(f"need ramp >= 1 and 0 <= start, start + 2*ramp <= stop; got start={start}, "
+        raise ParameterError(f"need ramp >= 1 and 0 <= start, start + 2*ramp <= stop; got start={start}, "
                          f"stop={stop}, ramp={ramp}")
     f = np.arange(n_frames, dtype=float)
     up = smoothstep((f - start) / ramp)
@@ -92,7 +92,7 @@ def extremities(sk: Skeleton, pose: Pose | ArrayLike | None = None) -> dict[str,
             out[key] = b
     if len(out) == 4:
         return out
-    th = np.zeros(sk.n_dof) if pose is None else np.asarray(pose.theta if isinstance(pose, Pose) else pose)
+    th = theta_of(sk, pose)
     fk = forward_kinematics(sk, th)
     leaves = [n for n in sk.names if not sk.children(n)]
     by_y = sorted(leaves, key=lambda n: float(fk.end_of(n)[1]))
@@ -129,8 +129,8 @@ class MotionIKResult:
 
 
 def reach_in_motion(sk: Skeleton, motion: Motion, chain: Chain, goal: ArrayLike | Callable[[int], ArrayLike], *,
-                    start: int, stop: int, ramp: int, method: Any = "lm", pull: float = 0.5,
-                    warm_start: bool = False, **solve_kw: Any) -> MotionIKResult:
+                    start: int, stop: int, ramp: int, method: str | Callable[..., Array] = "lm", pull: float = 0.5,
+                    warm_start: bool = False, **solve_kw: object) -> MotionIKResult:
     """Blend a reach for ``goal`` into ``motion`` between frames ``start`` and ``stop``.
 
     ``goal``: a point ``(3,)``, a path ``(n_frames, 3)``, or a function ``frame → (3,)`` (length
@@ -152,7 +152,7 @@ def reach_in_motion(sk: Skeleton, motion: Motion, chain: Chain, goal: ArrayLike 
         G = np.asarray(goal, dtype=float)
         G = np.broadcast_to(G, (n, 3)).copy() if G.shape == (3,) else G
     if G.shape != (n, 3):
-        raise ValueError(f"goal must be (3,), ({n}, 3) or a function of the frame; got shape {G.shape}")
+        raise TargetError(f"goal must be (3,), ({n}, 3) or a function of the frame; got shape {G.shape}")
     fk = forward_kinematics(sk, motion.frames)
     X = fk.end_of(chain.end)
     T = X + w[:, None] * (G - X)
@@ -160,6 +160,7 @@ def reach_in_motion(sk: Skeleton, motion: Motion, chain: Chain, goal: ArrayLike 
     err = np.zeros(n)
     results: list[IKResult | None] = [None] * n
     correction = np.zeros(sk.n_dof)
+    run: Callable[..., IKResult] = solve  # solve_kw go to solve unchanged (it checks them)
     for f in range(n):
         if w[f] <= 0.0:
             correction[:] = 0.0
@@ -169,7 +170,7 @@ def reach_in_motion(sk: Skeleton, motion: Motion, chain: Chain, goal: ArrayLike 
         if method == "pinv_nullspace" and pull > 0:
             q_rec = motion.frames[f][chain.dof].copy()
             kw["secondary"] = lambda q, q_rec=q_rec: pull * (q_rec - q)
-        r = solve(sk, th0, T[f], chain=chain, method=method, **kw)
+        r = run(sk, th0, T[f], chain=chain, method=method, **kw)
         frames[f] = r.pose.theta
         correction = r.pose.theta - motion.frames[f]
         err[f] = r.error

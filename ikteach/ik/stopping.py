@@ -181,18 +181,19 @@ class StopRule:
                         moved: Array, q_norm: Array, held: Bools, err0: Array) -> Reasons:
         """:meth:`after_step` per target (``q_norm = |θ|``, ``held`` the at-limit flags, all
         ``False`` without limits); :data:`GO_ON` where the target iterates on."""
-        finite = np.isfinite(err)
-        live = finite & ~(err < self.tol)
-        slow = err_ago - err <= self.progress_tol * err
-        out = np.where(finite, GO_ON, "numerical").astype("<U11")
-        far = live & beyond & ((err - gap < self.tol) | slow)
-        out[far] = "unreachable"
-        live &= ~far
-        lim = live & slow & held
-        out[lim] = "limits"
-        live &= ~lim
-        still = (moved <= self.stall_tol * STILL_CAP) & (moved <= self.stall_tol * (1.0 + q_norm))
-        tired = still | (since_best >= self.patience if self.patience is not None else False)
-        end = live & tired
-        out[end] = stuck_many(beyond, held, err, err0)[end]
+        with np.errstate(invalid="ignore"):  # a NaN/inf error is 'numerical' whatever the other tests say
+            finite = np.isfinite(err)
+            live = finite & ~(err < self.tol)
+            slow = err_ago - err <= self.progress_tol * err
+            out = np.where(finite, GO_ON, "numerical").astype("<U11")
+            far = live & beyond & ((err - gap < self.tol) | slow)
+            out[far] = "unreachable"
+            live &= ~far
+            lim = live & slow & held
+            out[lim] = "limits"
+            live &= ~lim
+            still = (moved <= self.stall_tol * STILL_CAP) & (moved <= self.stall_tol * (1.0 + q_norm))
+            tired = still | (since_best >= self.patience if self.patience is not None else False)
+            end = live & tired
+            out[end] = stuck_many(beyond, held, err, err0)[end]
         return out
