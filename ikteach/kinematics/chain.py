@@ -20,8 +20,8 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-from ..errors import IKTeachError
-from ..model.skeleton import TRANS_DOFS, Skeleton
+from ..errors import ChainError
+from ..model.skeleton import Skeleton
 
 
 def tree_path(sk: Skeleton, start: str, end: str) -> list[str]:
@@ -50,71 +50,91 @@ def default_chain_bones(sk: Skeleton, start: str | None = "lowerback", end: str 
     return str(s), str(e)
 
 
+def _ends(end: str | Sequence[str] | None) -> list[str]:
+    if end is None:
+        raise ChainError("a chain needs an end bone (end=...)")
+    ends = [end] if isinstance(end, str) else list(end)
+    if not ends:
+        raise ChainError("a chain needs at least one end bone")
+    return ends
+
+
+def _path_bones(sk: Skeleton, start: str, ends: Sequence[str]) -> list[str]:
+    """The bones on the tree paths from ``start`` to every end, each once (first end's path first)."""
+    bones: list[str] = []
+    for e in ends:
+        bones += [b for b in tree_path(sk, start, e) if b not in bones]
+    return bones
+
+
+def _excluded(sk: Skeleton, exclude: Sequence[str | tuple[str, str]]) -> tuple[set[str], set[tuple[str, str]]]:
+    """``exclude`` split into whole bones and single ``(bone, dof)`` pairs."""
+    bones = {x for x in exclude if isinstance(x, str)}
+    for b in bones:
+        sk.index(b)  # raises BoneNameError listing the valid names
+    return bones, {(str(x[0]), str(x[1])) for x in exclude if not isinstance(x, str)}
+
+
+def _chain_dofs(sk: Skeleton, bones: Sequence[str], exclude: Sequence[str | tuple[str, str]],
+                root_translation: bool) -> NDArray[np.intp]:
+    """The ``theta`` indices a chain moves, sorted: every rotation of the path bones that is not
+    excluded, and with ``root_translation`` the root's ``tx ty tz`` (the only translations a chain
+    may move, on the path or not)."""
+    excl_bones, excl_dofs = _excluded(sk, exclude)
+    rotations = {int(k) for b in bones if b not in excl_bones for k in sk.bone_dofs[sk.index(b)] if sk.dof_is_rot[k]}
+    root_moves = root_translation and sk.root not in excl_bones
+    translations = {int(k) for k in sk.bone_dofs[0] if not sk.dof_is_rot[k]} if root_moves else set()
+    chosen = {k for k in rotations | translations if sk.dof_names[k] not in excl_dofs}
+    return np.array(sorted(chosen), dtype=np.intp)
+
+
+def _reach(sk: Skeleton, end: str, movable: set[str]) -> float:
+    """``|end of end − first pivot| ≤`` the lengths of the offsets from the first movable pivot
+    down to ``end`` plus ``end``'s own bone vector (skeleton units)."""
+    anc = sk.ancestors(end)
+    on_path = [b for b in anc if b in movable]
+    top = on_path[-1] if on_path else end
+    below_top = anc[: anc.index(top)]
+    return float(sum(np.linalg.norm(sk.offset[sk.index(b)]) for b in below_top)
+                 + np.linalg.norm(sk.vector[sk.index(end)]))
+
+
 class Chain:
     """The DOF an IK solve may change and the effector bones it drives.
 
     ``chain.dof`` are indices into ``theta`` (``sk.dof_names``), ``chain.n_dof`` their number,
     ``chain.bones`` the path bones (end first), ``chain.effectors`` the end bones followed by the
     pinned ones. ``chain.reach`` is the summed length of the bones between the first pivot and
-    each effector's end (the longest), in skeleton units.
+    each effector's end (the longest), in skeleton units. Raises :class:`~ikteach.errors.ChainError`
+    for a chain without an end or without DOF, :class:`~ikteach.errors.BoneNameError` for a bone
+    the skeleton does not have.
     """
 
     def __init__(self, sk: Skeleton, start: str | None = None, end: str | Sequence[str] | None = None, *,
                  root_translation: bool = False, exclude: Sequence[str | tuple[str, str]] = (),
                  pin: Sequence[str] = ()) -> None:
-        if end is None:
-            raise IKTeachError("a chain needs an end bone (end=...)")
-        ends = [end] if isinstance(end, str) else list(end)
-        if not ends:
-            raise IKTeachError("a chain needs at least one end bone")
+        ends = _ends(end)
         start = sk.root if start is None else start
         for b in [start, *ends, *pin]:
             sk.index(b)  # raises BoneNameError listing the valid names
         self.skeleton = sk
         self.start = start
         self.ends = ends
+        self.end = ends[0]
         self.pinned = list(pin)
         self.effectors = ends + [p for p in pin if p not in ends]
-        paths = [tree_path(sk, start, e) for e in ends]
-        bones: list[str] = []
-        for p in paths:
-            bones += [b for b in p if b not in bones]
-        self.bones = bones
-        self.end = ends[0]
-        excl_bones = {x for x in exclude if isinstance(x, str)}
-        excl_dofs = {tuple(x) for x in exclude if not isinstance(x, str)}
-        for b in excl_bones:
-            sk.index(b)
-        chosen = []
-        for name in bones:
-            if name in excl_bones:
-                continue
-            for k in sk.bone_dofs[sk.index(name)]:
-                bname, d = sk.dof_names[k]
-                if (bname, d) in excl_dofs:
-                    continue
-                if d in TRANS_DOFS:
-                    if not (root_translation and bname == sk.root):
-                        continue
-                chosen.append(int(k))
-        if root_translation and sk.root not in bones:
-            chosen += [int(k) for k in sk.bone_dofs[0] if sk.dof_names[k][1] in TRANS_DOFS]
+        self.bones = _path_bones(sk, start, ends)
         self.root_translation = root_translation
-        self.dof = np.array(sorted(set(chosen)), dtype=np.intp)
+        self.dof = _chain_dofs(sk, self.bones, exclude, root_translation)
         if len(self.dof) == 0:
-            raise IKTeachError(f"the chain {start} → {', '.join(ends)} has no DOF to move")
+            raise ChainError(f"the chain {start} → {', '.join(ends)} has no DOF to move")
         self.lower = sk.lower[self.dof]
         self.upper = sk.upper[self.dof]
-        # reach: |pivot -> end| <= sum of the offsets below the first movable pivot + the end bone
-        reaches = []
-        for e in ends:
-            anc = sk.ancestors(e)
-            movable = [b for b in anc if b in bones]
-            top = movable[-1] if movable else e
-            seg = anc[: anc.index(top)]
-            reaches.append(float(sum(np.linalg.norm(sk.offset[sk.index(b)]) for b in seg)
-                                 + np.linalg.norm(sk.vector[sk.index(e)])))
-        self.reach = max(reaches)
+        self.reach = max(_reach(sk, e, set(self.bones)) for e in ends)
+        moving = {name for name, _ in self.dof_names}
+        on_path = [b for b in sk.ancestors(self.end) if b in moving]
+        self.first_pivot = on_path[-1] if on_path else self.end
+        """The movable bone nearest the root on the path to the first end (its start is the pivot)."""
 
     @property
     def n_dof(self) -> int:
@@ -128,22 +148,6 @@ class Chain:
     def dof_names(self) -> list[tuple[str, str]]:
         return [self.skeleton.dof_names[k] for k in self.dof]
 
-    @property
-    def first_pivot(self) -> str:
-        """The movable bone nearest the root on the path to the first end (its start is the pivot)."""
-        cached = self.__dict__.get("_first_pivot")
-        if cached is None:
-            anc = self.skeleton.ancestors(self.end)
-            names = {self.skeleton.dof_names[k][0] for k in self.dof}
-            movable = [b for b in anc if b in names]
-            cached = self.__dict__["_first_pivot"] = movable[-1] if movable else self.end
-        return cached
-
     def __repr__(self) -> str:
         return (f"Chain({self.start} → {', '.join(self.ends)}: {len(self.bones)} bones, {self.n_dof} DOF"
                 + (f", pinned {self.pinned}" if self.pinned else "") + ")")
-
-
-def chain_theta(chain: Chain, theta: NDArray[np.float64]) -> NDArray[np.float64]:
-    """The chain's DOF values ``q = theta[chain.dof]``."""
-    return np.asarray(theta)[..., chain.dof]

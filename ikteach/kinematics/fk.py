@@ -1,13 +1,17 @@
-"""Forward kinematics (DESIGN.md §2), one code path for ASF/AMC, BVH and skeletons built in code.
+"""Forward kinematics, one code path for ASF/AMC, BVH and skeletons built in code.
 
-For bone ``i`` with parent ``p`` (root: ``W_p = I``, ``P_p = 0``)::
+For bone ``i`` with parent ``p`` (for the root: ``W_p = I``, ``start_p = 0``)::
 
     M_i     = R(o_0, θ_o0) · R(o_1, θ_o1) · …        (rotational DOF in matrix order)
     W_i     = W_p · C_i · M_i · C_i⁻¹                  (world rotation)
     start_i = start_p + W_p · (t_i + τ_i)             (t_i = offset, τ_i = translation DOF)
     end_i   = start_i + W_i · v_i                     (v_i = length_i · d_i)
 
-For ASF, ``t_i = v_p`` so ``start_i = end_p``. Vectorised over any number of poses.
+For ASF, ``t_i = v_p`` (and ``τ_i = 0`` below the root), so ``start_i = end_p``; for BVH,
+``C_i = I`` and ``t_i`` is the joint's ``OFFSET``. Every line runs on all frames at once: the
+Python loops go over bones, never over frames. Reference: notebook 2 of the course derives these
+lines; Buss, *Introduction to Inverse Kinematics with Jacobian Transpose, Pseudoinverse and Damped
+Least Squares methods* (2004), §2.
 """
 
 from __future__ import annotations
@@ -18,7 +22,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..model.rotation import axis_rotation
-from ..model.skeleton import Motion, Pose, Skeleton
+from ..model.skeleton import Motion, Pose, Skeleton, theta_of
 
 
 @dataclass(frozen=True)
@@ -49,92 +53,59 @@ class FKResult:
         return pts.min(axis=0), pts.max(axis=0)
 
 
-def _theta_of(sk: Skeleton, pose: Pose | Motion | ArrayLike) -> NDArray[np.float64]:
-    if isinstance(pose, Pose):
-        return pose.theta
-    if isinstance(pose, Motion):
-        return pose.frames
-    th = np.asarray(pose, dtype=float)
-    if th.shape[-1:] != (sk.n_dof,) or th.ndim > 2:
-        raise ValueError(f"theta has shape {th.shape}; expected ({sk.n_dof},) or (frames, {sk.n_dof})")
-    return th
+def joint_rotation(sk: Skeleton, i: int, theta: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``M_i = R(o_0, θ_o0) · R(o_1, θ_o1) · …`` for bone ``i``: ``(…, 3, 3)`` for ``theta`` ``(…, n_dof)``
+    (the identity for a bone without rotational DOF)."""
+    R = [axis_rotation(int(axis), theta[..., k]) for axis, k in zip(sk.rot_axes[i], sk.rot_idx[i], strict=True)]
+    if not R:
+        return np.broadcast_to(np.eye(3), theta.shape[:-1] + (3, 3))
+    M = R[0]
+    for R_k in R[1:]:
+        M = M @ R_k
+    return M
 
 
-@dataclass(frozen=True)
-class _Plan:
-    """Index arrays that make FK a few batched array operations (no Python loop over frames).
+def local_rotation(sk: Skeleton, i: int, theta: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``L_i = C_i M_i C_i⁻¹``: bone ``i``'s rotation relative to its parent, ``(…, 3, 3)``.
 
-    ``c_identity[i]``: bone ``i``'s ``C`` is the identity (BVH, built in code), so ``C M C⁻¹ = M``.
-    ``trans_*``: bone, axis and theta index of every translational DOF. ``levels``: the bones
-    grouped by depth in the tree (with their parents), so a whole level is composed at once.
-    """
-
-    c_identity: NDArray[np.bool_]
-    trans_bone: NDArray[np.intp]
-    trans_axis: NDArray[np.intp]
-    trans_dof: NDArray[np.intp]
-    levels: tuple[tuple[NDArray[np.intp], NDArray[np.intp]], ...]
+    Read from right to left: ``C_i⁻¹`` takes a vector into the bone's axis frame, ``M_i`` turns it
+    there, ``C_i`` brings it back."""
+    L_i: NDArray[np.float64] = sk.C[i] @ joint_rotation(sk, i, theta) @ sk.Cinv[i]
+    return L_i
 
 
-def _plan(sk: Skeleton) -> _Plan:
-    B = sk.n_bones
-    c_identity = np.all(sk.C == np.eye(3), axis=(1, 2))
-    tb = [i for i in range(B) for _ in sk.trans_idx[i]]
-    ta = [int(a) for i in range(B) for a in sk.trans_axes[i]]
-    td = [int(j) for i in range(B) for j in sk.trans_idx[i]]
-    depth = np.zeros(B, dtype=np.intp)
-    for i in range(1, B):  # topological order: the parent's depth is already known
-        depth[i] = depth[sk.parent[i]] + 1
-    levels = []
-    for d in range(1, int(depth.max(initial=0)) + 1):
-        idx = np.flatnonzero(depth == d)
-        levels.append((idx, sk.parent[idx].astype(np.intp)))
-    return _Plan(c_identity, np.array(tb, dtype=np.intp), np.array(ta, dtype=np.intp),
-                 np.array(td, dtype=np.intp), tuple(levels))
+def local_rotations(sk: Skeleton, theta: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``L_i = C_i M_i C_i⁻¹`` for every bone: ``(…, bones, 3, 3)`` for ``theta`` ``(…, n_dof)``."""
+    return np.stack([local_rotation(sk, i, theta) for i in range(sk.n_bones)], axis=-3)
 
 
-def local_rotations(sk: Skeleton, theta: NDArray[np.float64], plan: _Plan | None = None) -> NDArray[np.float64]:
-    """``L_i = C_i M_i C_i⁻¹`` for every bone: ``(…, bones, 3, 3)``; ``M_i`` in matrix order.
-
-    One batched product per (bone, rotation) over all frames at once; bones with fewer rotations
-    do no identity products (cheaper than padding every bone to three rotations).
-    """
-    plan = plan or _plan(sk)
-    lead = theta.shape[:-1]
-    L = np.empty(lead + (sk.n_bones, 3, 3))
+def translations(sk: Skeleton, theta: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``t_i + τ_i`` for every bone: ``(…, bones, 3)``, the offsets plus the translation DOF."""
+    t = np.broadcast_to(sk.offset, theta.shape[:-1] + sk.offset.shape).copy()
     for i in range(sk.n_bones):
-        idx = sk.rot_idx[i]
-        if len(idx) == 0:
-            L[..., i, :, :] = np.eye(3)
-            continue
-        M = axis_rotation(int(sk.rot_axes[i][0]), theta[..., idx[0]])
-        for k in range(1, len(idx)):
-            M = M @ axis_rotation(int(sk.rot_axes[i][k]), theta[..., idx[k]])
-        L[..., i, :, :] = M if plan.c_identity[i] else sk.C[i] @ M @ sk.Cinv[i]
-    return L
+        for axis, k in zip(sk.trans_axes[i], sk.trans_idx[i], strict=True):
+            t[..., i, axis] += theta[..., k]
+    return t
 
 
-def forward_kinematics(sk: Skeleton, pose: Pose | Motion | ArrayLike) -> FKResult:
+def forward_kinematics(sk: Skeleton, pose: Pose | Motion | ArrayLike | None) -> FKResult:
     """World rotation and start/end point of every bone for one pose or a whole clip.
 
-    ``pose``: a :class:`Pose`, a :class:`Motion`, or ``theta`` of shape ``(n_dof,)`` or
-    ``(frames, n_dof)``. Units: those of the skeleton (file units times ``scale``).
-    Vectorised: the Python loops run over bones and tree depth levels, never over frames.
+    ``pose``: a :class:`Pose`, a :class:`Motion`, ``theta`` of shape ``(n_dof,)`` or
+    ``(frames, n_dof)``, or ``None`` (the rest pose). Units: those of the skeleton (file units
+    times ``scale``). A wrong shape or a NaN raises :class:`~ikteach.errors.PoseError`.
     """
-    theta = _theta_of(sk, pose)
-    plan = _plan(sk)
-    lead = theta.shape[:-1]
-    L = local_rotations(sk, theta, plan)
-    t = np.broadcast_to(sk.offset, lead + (sk.n_bones, 3)).copy()  # t_i + τ_i
-    if len(plan.trans_dof):
-        t[..., plan.trans_bone, plan.trans_axis] += theta[..., plan.trans_dof]
-    W = np.empty_like(L)
-    start = np.empty(lead + (sk.n_bones, 3))
-    W[..., 0, :, :] = L[..., 0, :, :]
-    start[..., 0, :] = t[..., 0, :]
-    for idx, par in plan.levels:
-        Wp = W[..., par, :, :]
-        W[..., idx, :, :] = Wp @ L[..., idx, :, :]
-        start[..., idx, :] = start[..., par, :] + (Wp @ t[..., idx, :, None])[..., 0]
-    end = start + (W @ sk.vector[:, :, None])[..., 0]
-    return FKResult(sk, start, end, W)
+    theta = theta_of(sk, pose, frames=True)
+    t = translations(sk, theta)
+    W: list[NDArray[np.float64]] = []
+    start: list[NDArray[np.float64]] = []
+    for i in range(sk.n_bones):  # topological order: the parent is done before its children
+        p = sk.parent[i]
+        W_p = W[p] if p >= 0 else np.eye(3)
+        start_p = start[p] if p >= 0 else np.zeros(3)
+        W.append(W_p @ local_rotation(sk, i, theta))                   # W_i = W_p C_i M_i C_i⁻¹
+        start.append(start_p + (W_p @ t[..., i, :, None])[..., 0])     # start_i = start_p + W_p (t_i + τ_i)
+    W_all = np.stack(W, axis=-3)
+    start_all = np.stack(start, axis=-2)
+    end = start_all + (W_all @ sk.vector[:, :, None])[..., 0]          # end_i = start_i + W_i v_i
+    return FKResult(sk, start_all, end, W_all)

@@ -6,7 +6,9 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from .skeleton import Bone, Skeleton
+from ..errors import InputError
+from .bone import Bone
+from .skeleton import Skeleton
 
 
 def serial_chain(lengths: Sequence[float], directions: Sequence[Sequence[float]] | None = None,
@@ -24,16 +26,16 @@ def serial_chain(lengths: Sequence[float], directions: Sequence[Sequence[float]]
     dofs = dofs if dofs is not None else [("rz",)] * n
     names = names if names is not None else [f"link{i + 1}" for i in range(n)]
     if not (len(directions) == len(dofs) == len(names) == n):
-        raise ValueError("lengths, directions, dofs and names must have the same length")
+        raise InputError("lengths, directions, dofs and names must have the same length")
     bones = [Bone(name="root", parent=None)]
     prev = "root"
     prev_vec = np.zeros(3)
     for i in range(n):
         d = np.asarray(directions[i], dtype=float)
         if d.shape != (3,) or not np.linalg.norm(d) > 0:
-            raise ValueError(f"direction {i} must be a non-zero 3-vector, got {directions[i]!r}")
+            raise InputError(f"direction {i} must be a non-zero 3-vector, got {directions[i]!r}")
         if not lengths[i] >= 0:
-            raise ValueError(f"length {i} must be >= 0, got {lengths[i]!r}")
+            raise InputError(f"length {i} must be >= 0, got {lengths[i]!r}")
         d = d / np.linalg.norm(d)
         lim = tuple(tuple(map(float, x)) for x in limits[i]) if limits is not None else ()
         bones.append(Bone(name=names[i], parent=prev, direction=tuple(d), length=float(lengths[i]),

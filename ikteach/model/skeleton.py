@@ -1,19 +1,15 @@
-"""The skeleton model: bones in topological order, kept as arrays so FK and Jacobians are array code.
+"""The skeleton model: bones in topological order, kept as arrays so FK and Jacobians are array
+code; a pose as one flat vector ``theta``, a motion as frames of it.
 
-Conventions (DESIGN.md §2). Every bone ``i`` has
-
-* ``offset`` ``t_i``: where its pivot sits relative to its parent's pivot, in the parent's frame
-  (ASF: the parent's bone vector ``length_p · d_p``; BVH: the joint's ``OFFSET``; root: ``position``);
-* ``vector`` ``v_i = length_i · d_i``: the bone itself, in the global rest frame;
-* ``C_i``: the ASF ``axis`` rotation (identity for BVH);
-* its DOF, in file order (``rx ry rz`` …, ``tx ty tz`` for translations), and ``rotation_order``:
-  the rotational DOF in *matrix* order, so ``M_i = R(rotation_order[0]) · R(rotation_order[1]) · …``
-  (ASF ``dof rx ry rz`` gives ``("rz", "ry", "rx")``, BVH ``Zrotation Xrotation Yrotation`` gives
-  ``("rz", "rx", "ry")``).
+Every bone ``i`` has an ``offset`` ``t_i`` (its pivot relative to the parent's pivot, in the
+parent's frame), a ``vector`` ``v_i = length_i · d_i`` (the bone in the global rest frame), an
+axis rotation ``C_i`` and its DOF (see :mod:`ikteach.model.bone` for the conventions of each
+format). The skeleton keeps them as arrays over bones: ``parent`` ``(B,)`` (``-1`` for the root),
+``offset`` and ``vector`` ``(B, 3)``, ``C`` and ``Cinv`` ``(B, 3, 3)``.
 
 A pose is one flat vector ``theta`` (radians for rotations, skeleton length units for
-translations) whose entry ``k`` is DOF ``sk.dof_names[k] = (bone, dof)``; bones in topological order,
-each bone's DOF in file order.
+translations) whose entry ``k`` is DOF ``sk.dof_names[k] = (bone, dof)``; bones in topological
+order, each bone's DOF in file order (:mod:`ikteach.model.dofs`).
 """
 
 from __future__ import annotations
@@ -25,45 +21,12 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..errors import BoneNameError, FrameIndexError, IKTeachError, PoseError
-from .rotation import order_matrix
+from ..errors import BoneNameError, FrameIndexError, InputError, PoseError
+from .bone import DOF_AXIS, ROT_DOFS, TRANS_DOFS, Bone
+from .dofs import DofLayout
+from .tree import topological_order
 
-ROT_DOFS = ("rx", "ry", "rz")
-TRANS_DOFS = ("tx", "ty", "tz")
-DOF_AXIS = {"rx": 0, "ry": 1, "rz": 2, "tx": 0, "ty": 1, "tz": 2}
-
-
-@dataclass(frozen=True)
-class Bone:
-    """One bone (ASF) or joint (BVH). Angles in radians, lengths in skeleton units."""
-
-    name: str
-    parent: str | None
-    direction: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    length: float = 0.0
-    axis: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    axis_order: str = "XYZ"
-    dof: tuple[str, ...] = ()
-    limits: tuple[tuple[float, float], ...] = ()
-    offset: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    rotation_order: tuple[str, ...] | None = None
-    id: int | None = None
-
-    @property
-    def vector(self) -> NDArray[np.float64]:
-        """``length · direction``: the bone in the global rest frame."""
-        return self.length * np.asarray(self.direction, dtype=float)
-
-    @property
-    def C(self) -> NDArray[np.float64]:
-        """The ``axis`` rotation ``C`` (``XYZ`` → ``Rz(az) Ry(ay) Rx(ax)``)."""
-        return order_matrix(self.axis_order, self.axis)
-
-    def matrix_order(self) -> tuple[str, ...]:
-        """Rotational DOF in matrix order (default: ASF, the reverse of file order)."""
-        if self.rotation_order is not None:
-            return self.rotation_order
-        return tuple(d for d in reversed(self.dof) if d in ROT_DOFS)
+__all__ = ["DOF_AXIS", "ROT_DOFS", "TRANS_DOFS", "Bone", "Motion", "Pose", "Skeleton", "theta_of"]
 
 
 @dataclass
@@ -72,7 +35,7 @@ class Skeleton:
 
     Build one with :func:`ikteach.load_asf`, :func:`ikteach.load_bvh`, :func:`ikteach.planar_arm`,
     :func:`ikteach.serial_chain`, or directly from :class:`Bone` records (any order; parents are
-    resolved by name).
+    resolved by name). Raises :class:`~ikteach.errors.InputError` for a tree that is not one.
     """
 
     bones_in: Sequence[Bone]
@@ -83,75 +46,29 @@ class Skeleton:
     meta: dict[str, Any] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
-        by_name: dict[str, Bone] = {}
-        for b in self.bones_in:
-            if b.name in by_name:
-                raise IKTeachError(f"bone {b.name!r} is defined twice")
-            by_name[b.name] = b
-        roots = [b for b in self.bones_in if b.parent is None]
-        if len(roots) != 1:
-            raise IKTeachError(f"a skeleton needs exactly one root, got {[b.name for b in roots]}")
-        children: dict[str, list[str]] = {n: [] for n in by_name}
-        for b in self.bones_in:
-            if b.parent is not None:
-                if b.parent not in by_name:
-                    raise IKTeachError(f"bone {b.name!r} has unknown parent {b.parent!r}")
-                children[b.parent].append(b.name)
-        order: list[str] = []
-        stack = [roots[0].name]
-        while stack:
-            n = stack.pop()
-            order.append(n)
-            stack.extend(reversed(children[n]))
-        if len(order) != len(by_name):
-            missing = sorted(set(by_name) - set(order))
-            raise IKTeachError(f"bones not connected to the root (a cycle?): {missing}")
-        self.bones: list[Bone] = [by_name[n] for n in order]
-        self.names: list[str] = order
-        self._index = {n: i for i, n in enumerate(order)}
+        bones, children = topological_order(self.bones_in)
+        self.bones: list[Bone] = bones
+        self.names: list[str] = [b.name for b in bones]
+        self._index = {n: i for i, n in enumerate(self.names)}
         self._children = children
-        B = len(order)
-        self.parent = np.array([self._index[b.parent] if b.parent else -1 for b in self.bones], dtype=int)
-        self.offset = np.array([b.offset for b in self.bones], dtype=float).reshape(B, 3)
-        self.vector = np.array([b.vector for b in self.bones], dtype=float).reshape(B, 3)
-        self.C = np.array([b.C for b in self.bones]).reshape(B, 3, 3)
-        self.Cinv = np.transpose(self.C, (0, 2, 1)).copy()
-        dof_names: list[tuple[str, str]] = []
-        lo: list[float] = []
-        hi: list[float] = []
-        self.rot_idx: list[NDArray[np.intp]] = []
-        self.rot_axes: list[NDArray[np.intp]] = []
-        self.trans_idx: list[NDArray[np.intp]] = []
-        self.trans_axes: list[NDArray[np.intp]] = []
-        self.bone_dofs: list[NDArray[np.intp]] = []
-        for b in self.bones:
-            start = len(dof_names)
-            pos: dict[str, int] = {}
-            for k, d in enumerate(b.dof):
-                if d not in DOF_AXIS:
-                    raise IKTeachError(f"bone {b.name!r}: unknown DOF {d!r}")
-                if d in pos:
-                    raise IKTeachError(f"bone {b.name!r}: DOF {d!r} listed twice")
-                pos[d] = start + k
-                dof_names.append((b.name, d))
-                if b.limits:
-                    lo.append(b.limits[k][0])
-                    hi.append(b.limits[k][1])
-                else:
-                    lo.append(-np.inf)
-                    hi.append(np.inf)
-            mo = b.matrix_order()
-            self.rot_idx.append(np.array([pos[d] for d in mo], dtype=np.intp))
-            self.rot_axes.append(np.array([DOF_AXIS[d] for d in mo], dtype=np.intp))
-            tr = [d for d in b.dof if d in TRANS_DOFS]
-            self.trans_idx.append(np.array([pos[d] for d in tr], dtype=np.intp))
-            self.trans_axes.append(np.array([DOF_AXIS[d] for d in tr], dtype=np.intp))
-            self.bone_dofs.append(np.arange(start, len(dof_names), dtype=np.intp))
-        self.dof_names = dof_names
-        self.dof_bone = np.array([self._index[b] for b, _ in dof_names], dtype=np.intp)
-        self.dof_is_rot = np.array([d in ROT_DOFS for _, d in dof_names], dtype=bool)
-        self.lower = np.array(lo, dtype=float)
-        self.upper = np.array(hi, dtype=float)
+        B = len(bones)
+        parents = [self._index[b.parent] if b.parent else -1 for b in bones]
+        self.parent: NDArray[np.intp] = np.array(parents, dtype=np.intp)
+        self.offset: NDArray[np.float64] = np.array([b.offset for b in bones], dtype=float).reshape(B, 3)
+        self.vector: NDArray[np.float64] = np.array([b.vector for b in bones], dtype=float).reshape(B, 3)
+        self.C: NDArray[np.float64] = np.array([b.C for b in bones], dtype=float).reshape(B, 3, 3)
+        self.Cinv: NDArray[np.float64] = np.transpose(self.C, (0, 2, 1)).copy()
+        dofs = DofLayout.of(bones)
+        self.dof_names: list[tuple[str, str]] = dofs.names
+        self.bone_dofs: list[NDArray[np.intp]] = dofs.bone_dofs
+        self.rot_idx: list[NDArray[np.intp]] = dofs.rot_idx
+        self.rot_axes: list[NDArray[np.intp]] = dofs.rot_axes
+        self.trans_idx: list[NDArray[np.intp]] = dofs.trans_idx
+        self.trans_axes: list[NDArray[np.intp]] = dofs.trans_axes
+        self.dof_bone: NDArray[np.intp] = np.array([self._index[b] for b, _ in dofs.names], dtype=np.intp)
+        self.dof_is_rot: NDArray[np.bool_] = dofs.is_rot
+        self.lower: NDArray[np.float64] = dofs.lower
+        self.upper: NDArray[np.float64] = dofs.upper
 
     # -- lookup -----------------------------------------------------------------------------------
     @property
@@ -186,7 +103,7 @@ class Skeleton:
             return self.dof_names.index((bone, dof))
         except ValueError:
             self.index(bone)
-            raise IKTeachError(f"bone {bone!r} has no DOF {dof!r} (it has {self.bone(bone).dof})") from None
+            raise InputError(f"bone {bone!r} has no DOF {dof!r} (it has {self.bone(bone).dof})") from None
 
     def ancestors(self, name: str) -> list[str]:
         """``name`` and its ancestors up to the root, nearest first."""
@@ -265,7 +182,7 @@ class Pose:
     def __post_init__(self) -> None:
         th = _check_theta(self.skeleton, self.theta)
         if th.ndim != 1:
-            raise ValueError(f"a Pose holds one pose; theta has shape {th.shape}")
+            raise PoseError(f"a Pose holds one pose; theta has shape {th.shape}")
         th.setflags(write=False)
         object.__setattr__(self, "theta", th)
 
@@ -314,7 +231,7 @@ class Motion:
         keep = isinstance(fr, np.ndarray) and fr.dtype == np.float64 and not fr.flags.writeable
         f = fr if keep and fr.shape[-1:] == (self.skeleton.n_dof,) else _check_theta(self.skeleton, fr)
         if f.ndim != 2:
-            raise ValueError(f"Motion frames must be (n_frames, n_dof), got {f.shape}")
+            raise PoseError(f"Motion frames must be (n_frames, n_dof), got {f.shape}")
         f.setflags(write=False)
         object.__setattr__(self, "frames", f)
         if self.frame_numbers is None:
