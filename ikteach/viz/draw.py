@@ -24,8 +24,9 @@ import numpy as np
 from matplotlib.figure import Figure
 from numpy.typing import ArrayLike, NDArray
 
+from ..kinematics.chain import tree_path
 from ..kinematics.fk import FKResult, forward_kinematics
-from ..model.skeleton import Motion, Pose, Skeleton
+from ..model.skeleton import Motion, Pose, Skeleton, theta_of
 from .style import DPI, LABEL, LEGEND, MIN_FONT, TICK, TITLE
 
 __all__ = ["SkeletonArtist", "chain_bones", "length_unit", "new_figure", "manipulability_ellipsoid"]
@@ -68,25 +69,9 @@ def new_figure(figsize: tuple[float, float] = (6.4, 4.8), dpi: float = 100, pypl
     return fig
 
 
-def _theta(sk: Skeleton, pose: Pose | ArrayLike) -> NDArray[np.float64]:
-    if isinstance(pose, Pose):
-        return pose.theta
-    th = np.asarray(pose, dtype=float)
-    if th.shape != (sk.n_dof,):
-        raise ValueError(f"a pose of this skeleton has {sk.n_dof} values, got shape {th.shape}")
-    return th
-
-
 def chain_bones(sk: Skeleton, start: str, end: str) -> list[str]:
     """Bones on the tree path from ``start`` to ``end`` (both included), ``start`` first."""
-    up_end = sk.ancestors(end)
-    up_start = sk.ancestors(start)
-    if start in up_end:
-        path = up_end[: up_end.index(start) + 1]
-        return path[::-1]
-    common = next(b for b in up_start if b in up_end)
-    down = up_end[: up_end.index(common)]
-    return up_start[: up_start.index(common) + 1] + down[::-1]
+    return tree_path(sk, start, end)[::-1]
 
 
 def _chain_info(sk: Skeleton, chain: Any) -> tuple[list[str], str | None]:
@@ -216,7 +201,7 @@ class SkeletonArtist:
                  linewidth: float = 2.0) -> None:
         self.sk = sk
         self.lean = lean
-        self.theta = _theta(sk, pose) if pose is not None else np.zeros(sk.n_dof)
+        self.theta = theta_of(sk, pose)
         if ax is None:
             fig = new_figure(figsize, dpi, pyplot=pyplot)
             ax = fig.add_subplot(projection="3d")
@@ -368,7 +353,7 @@ class SkeletonArtist:
         redraw by themselves. ``J`` refreshes the Jacobian/ellipsoid overlays (else they are computed
         from the chain, when shown).
         """
-        self.theta = _theta(self.sk, pose)
+        self.theta = theta_of(self.sk, pose)
         if target is not None:
             self.target = _targets(target)
         if title is not None:
