@@ -1,4 +1,4 @@
-"""Elementary rotations (vectorised over leading axes) and the ASF ``axis`` rotation.
+"""Elementary rotations and their products (vectorised over leading axes), and the ASF ``axis`` rotation.
 
 ``Rx(a)``, ``Ry(a)``, ``Rz(a)`` are the right-handed rotations about the fixed x, y, z axes by ``a``
 radians (column vectors, ``v' = R v``). A bone's joint rotation is their product in *matrix*
@@ -45,6 +45,19 @@ def Ry(a: ArrayLike) -> NDArray[np.float64]:
 def Rz(a: ArrayLike) -> NDArray[np.float64]:
     """``Rz(a) = [[cos a,-sin a,0],[sin a,cos a,0],[0,0,1]]``."""
     return axis_rotation(2, a)
+
+
+def euler(axes: Sequence[int], angles: ArrayLike) -> NDArray[np.float64]:
+    """Product ``R(axes[0], angles[..., 0]) · R(axes[1], angles[..., 1]) · …`` (matrix order).
+
+    ``angles`` has shape ``S + (len(axes),)``; the result ``S + (3, 3)``. No axes gives identity.
+    ``euler([2, 1, 0], [g, b, a]) = Rz(g) · Ry(b) · Rx(a)``: a bone's ``M`` from its ``rot_axes``.
+    """
+    ang = np.asarray(angles, dtype=float)
+    R = np.broadcast_to(np.eye(3), ang.shape[:-1] + (3, 3)).copy()
+    for k, ax in enumerate(axes):
+        R = R @ axis_rotation(ax, ang[..., k])
+    return R
 
 
 def order_matrix(order: str, angles: Sequence[float]) -> NDArray[np.float64]:
