@@ -52,8 +52,8 @@ def ccd_sweep(kin: ChainKinematics, q: Array, target: Array, lower: Array, upper
         xs, axes, taxes, P = kin.frames(q)
         rot = [(s, a) for cc, s, a, _ in axes if cc == c]
         s, a_t = rot[0] if rot else next((s, a) for cc, s, a in taxes if cc == c)
-        drives = kin.steps[s].drives
-        pairs = [(x, t) for l, (x, t) in enumerate(zip(xs, target, strict=True)) if drives[l]]
+        drives = kin.drives_of[s]  # the effectors this DOF's bone moves
+        pairs = [(x, t) for l, (x, t) in enumerate(zip(xs, target, strict=True)) if l in drives]
         a = np.array(a_t)
         q[c] += rotation_delta(a, np.array(P[s]), pairs) if rot else translation_delta(a, pairs)
         if limits:
