@@ -31,9 +31,9 @@ def test_quadratic_sequence_has_order_two():
 def test_superlinear_sequence_between_one_and_two():
     e = [0.5]
     for _ in range(6):
-        e.append(e[-1] ** 1.5)
+        e.append(e[-1] ** 1.35)
     c = ikteach.convergence_order(e)
-    assert c.kind == "superlinear" and c.order == pytest.approx(1.5, rel=1e-9)
+    assert c.kind == "superlinear" and c.order == pytest.approx(1.35, rel=1e-9)
 
 
 def test_errors_at_the_floor_are_dropped_with_all_after():

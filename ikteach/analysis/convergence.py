@@ -30,9 +30,11 @@ Array = NDArray[np.float64]
 
 __all__ = ["ConvergenceOrder", "convergence_order"]
 
-#: a local order estimate at least this large counts as quadratic; below LINEAR_BELOW as linear
-QUADRATIC_FROM = 1.75
-LINEAR_BELOW = 1.25
+#: an order estimate at least this large counts as quadratic, one below LINEAR_BELOW as linear.
+#: A handful of iterations above the round-off floor measure a quadratic method's order as
+#: 1.6–2.2 (its constant C changes from step to step), a linear method's as 1.00 ± 0.1.
+QUADRATIC_FROM = 1.5
+LINEAR_BELOW = 1.2
 
 
 @dataclass(frozen=True)
