@@ -13,6 +13,7 @@ from .analysis.convergence import ConvergenceOrder, convergence_order
 from .analysis.damping import DampingSweep, damping_sweep
 from .analysis.targets import random_reachable_targets
 from .analysis.tracking import TrackResult, track
+from .course.homework import homework_paths, homework_setup
 from .course.setup import CourseSetup, course_setup
 from .errors import (
     BoneNameError,
@@ -145,6 +146,8 @@ __all__ = [
     "extremities",
     "forward_kinematics",
     "hold_motion",
+    "homework_paths",
+    "homework_setup",
     "jacobian",
     "lecture_style",
     "length_unit",

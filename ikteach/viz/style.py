@@ -102,6 +102,10 @@ def smallest_text_px(fig: Figure, column_px: float = COLUMN_PX) -> tuple[float, 
 
     Font size in px = points · dpi / 72 · min(1, column / shown width).
     """
+    if not hasattr(fig.canvas, "get_renderer"):  # a figure the inline backend has shown and closed
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+        FigureCanvasAgg(fig)
     texts = drawn_texts(fig)
     scale = min(1.0, column_px / _shown_width_px(fig))
     if not texts:

@@ -7,7 +7,7 @@ Conventions (DESIGN.md §2): ``∂e/∂θ_k = a_k × (e − p_i)``; for ``M = Rz
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import Any
+from typing import Any, NoReturn
 
 import numpy as np
 
@@ -26,21 +26,21 @@ _PLANAR_ENTRIES = (("∂x/∂θ1", "−l1 sin θ1 − l2 sin(θ1+θ2)"), ("∂x/
                    ("∂y/∂θ1", "l1 cos θ1 + l2 cos(θ1+θ2)"), ("∂y/∂θ2", "l2 cos(θ1+θ2)"))
 
 
-def _planar_reason(got: np.ndarray, want: np.ndarray, t1: float, t2: float, l1: float, l2: float) -> str:
+def _planar_reason(got: np.ndarray, want: np.ndarray, t1: float, t2: float, l1: float, l2: float) -> NoReturn:
     """Why a 2 × 2 answer is wrong: the pattern of the mistake, else each wrong entry and its formula."""
     if close(got, _planar(np.radians(t1), np.radians(t2), l1, l2)):
-        return "you converted the angles with np.radians: θ1 and θ2 are already in radians"
+        raise Hint("you converted the angles with np.radians: θ1 and θ2 are already in radians")
     if close(np.abs(got), np.abs(want)):
-        return ("the numbers are right but some signs are not: d/dθ cos θ = −sin θ (so the x row is "
-                "negative sines), d/dθ sin θ = +cos θ (the y row is positive cosines)")
+        raise Hint("the numbers are right but some signs are not: d/dθ cos θ = −sin θ (so the x row is "
+                   "negative sines), d/dθ sin θ = +cos θ (the y row is positive cosines)")
     if close(got[::-1], want) or close(got[::-1], -want):
-        return "the rows are swapped: row 1 is x (the cos terms' derivatives, −sin), row 2 is y (+cos)"
+        raise Hint("the rows are swapped: row 1 is x (the cos terms' derivatives, −sin), row 2 is y (+cos)")
     wrong = [(name, formula, w, g) for (name, formula), w, g in
              zip(_PLANAR_ENTRIES, want.ravel(), got.ravel(), strict=True) if not close(g, w)]
     listed = "; ".join(f"{name} = {formula} = {w:.4g}, yours {g:.4g}" for name, formula, w, g in wrong)
-    return (f"at θ = ({t1}, {t2}) rad, l = ({l1}, {l2}) {len(wrong)} of the 4 entries are wrong: {listed} "
-            "(differentiate x = l1 cos θ1 + l2 cos(θ1+θ2) and y = l1 sin θ1 + l2 sin(θ1+θ2); "
-            "the chain rule gives d(θ1+θ2)/dθ1 = d(θ1+θ2)/dθ2 = 1)")
+    raise Hint(f"at θ = ({t1}, {t2}) rad, l = ({l1}, {l2}) {len(wrong)} of the 4 entries are wrong: {listed} "
+               "(differentiate x = l1 cos θ1 + l2 cos(θ1+θ2) and y = l1 sin θ1 + l2 sin(θ1+θ2); "
+               "the chain rule gives d(θ1+θ2)/dθ1 = d(θ1+θ2)/dθ2 = 1)")
 
 
 def check_planar_jacobian(fn: Callable[..., Any], quiet: bool = False) -> Check:
@@ -67,7 +67,7 @@ def check_planar_jacobian(fn: Callable[..., Any], quiet: bool = False) -> Check:
                     raise Hint("column 1 forgets the second link: turning θ1 swings both links, "
                                "∂x/∂θ1 = −l1 sin θ1 − l2 sin(θ1+θ2)")
                 raise Hint("column 2 is right, column 1 (∂/∂θ1) is not: θ1 moves both links")
-            raise Hint(_planar_reason(got, want, t1, t2, l1, l2))
+            _planar_reason(got, want, t1, t2, l1, l2)
         return "∂(x, y)/∂(θ1, θ2) at three poses and link lengths"
 
     return verdict("check_planar_jacobian", run, quiet)
@@ -93,16 +93,17 @@ def _axis_candidates(G: np.ndarray, gba: tuple[float, float, float]) -> dict[str
     }
 
 
-def _axis_reason(nm: str, got: np.ndarray, want: np.ndarray, G: np.ndarray, gba: tuple[float, float, float]) -> str:
+def _axis_reason(nm: str, got: np.ndarray, want: np.ndarray, G: np.ndarray,
+                 gba: tuple[float, float, float]) -> NoReturn:
     """Why one Euler axis is wrong: a recognised mistake, else the rule and how far off it is."""
     for cand, why in _axis_candidates(G, gba).get(nm, []):
         if close(got, cand):
-            return f"your {nm} is wrong: {why}"
+            raise Hint(f"your {nm} is wrong: {why}")
     angle = np.degrees(np.arccos(np.clip(np.dot(got, want) / max(np.linalg.norm(got), 1e-300)
                                          / np.linalg.norm(want), -1, 1)))
-    return (f"your {nm} is {angle:.1f}° away from the axis: each angle turns about its unit vector moved by G "
-            f"and by the rotations applied after it (left of it in M = Rz(γ)·Ry(β)·Rx(α)): "
-            f"a_z = G·e_z, a_y = G·Rz(γ)·e_y, a_x = G·Rz(γ)·Ry(β)·e_x")
+    raise Hint(f"your {nm} is {angle:.1f}° away from the axis: each angle turns about its unit vector moved by G "
+               f"and by the rotations applied after it (left of it in M = Rz(γ)·Ry(β)·Rx(α)): "
+               f"a_z = G·e_z, a_y = G·Rz(γ)·e_y, a_x = G·Rz(γ)·Ry(β)·e_x")
 
 
 def check_euler_axes(fn: Callable[..., Any], quiet: bool = False) -> Check:
@@ -140,7 +141,7 @@ def check_euler_axes(fn: Callable[..., Any], quiet: bool = False) -> Check:
                                f"inner axes (a_y = G·Rz(γ)·e_y, a_x = G·Rz(γ)·Ry(β)·e_x)")
                 if close(gv, -wv):
                     raise Hint(f"your {nm} points the wrong way (sign flipped)")
-                raise Hint(_axis_reason(nm, gv, wv, G, (c, b, a)))
+                _axis_reason(nm, gv, wv, G, (c, b, a))
         return "a_x, a_y, a_z for three random frames G and angle triples"
 
     return verdict("check_euler_axes", run, quiet)

@@ -7,7 +7,7 @@ for a wide ``J`` of full row rank, ``J⁺ = Jᵀ (J Jᵀ)⁻¹``.
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import Any
+from typing import Any, NoReturn
 
 import numpy as np
 
@@ -21,7 +21,7 @@ def _with_singular(sv: list[float], m: int, n: int, seed: int) -> np.ndarray:
     rng = np.random.default_rng(seed)
     U, _ = np.linalg.qr(rng.normal(size=(m, m)))
     V, _ = np.linalg.qr(rng.normal(size=(n, n)))
-    return (U * np.asarray(sv)) @ V[:m]
+    return np.asarray((U * np.asarray(sv)) @ V[:m], dtype=float)
 
 
 _UNITS = ("tol is absolute, in the units of σ — the units of J, length per radian — so compare σ_i "
@@ -36,7 +36,7 @@ def _pinv_shape_hint(J: np.ndarray, exc: Exception) -> Hint:
                 f"full_matrices=False, Vt is {n} × {n}.) J⁺ = V Σ⁺ Uᵀ = Vt.T @ np.diag(1/s) @ U.T")
 
 
-def _pinv_reason(got: np.ndarray, J: np.ndarray, tol: float) -> str:
+def _pinv_reason(got: np.ndarray, J: np.ndarray, tol: float) -> NoReturn:
     """Why ``got`` is not ``V Σ⁺ Uᵀ``: a recognised mistake, else how far off it is."""
     m, n = J.shape
     U, s, Vt = np.linalg.svd(J, full_matrices=False)
@@ -44,20 +44,18 @@ def _pinv_reason(got: np.ndarray, J: np.ndarray, tol: float) -> str:
     want = Vt.T @ np.diag(sinv) @ U.T
     rel = s > tol * s.max()
     if close(got, Vt.T @ np.diag(sinv) @ U):
-        return "you forgot the transpose: V Σ⁺ U; the pseudoinverse is V Σ⁺ Uᵀ (U.T)"
+        raise Hint("you forgot the transpose: V Σ⁺ U; the pseudoinverse is V Σ⁺ Uᵀ (U.T)")
     if not np.array_equal(rel, s > tol) and close(got, Vt.T @ np.diag(np.where(rel, 1 / s, 0.0)) @ U.T):
-        return (f"your cut-off is relative: you zeroed σ ≤ tol·σ_max = {tol * s.max():.3g} (what "
-                f"np.linalg.pinv(J, rcond=tol) does) for σ = {np.round(s, 3).tolist()}; the course's {_UNITS}")
+        raise Hint(f"your cut-off is relative: you zeroed σ ≤ tol·σ_max = {tol * s.max():.3g} (what "
+                   f"np.linalg.pinv(J, rcond=tol) does) for σ = {np.round(s, 3).tolist()}; the course's {_UNITS}")
     if close(got, Vt.T @ np.diag(1 / s) @ U.T, rtol=1e-6):
-        return (f"you inverted every singular value, even σ = {s.min():.2g} ≤ tol = {tol:g}; "
-                "set 1/σ to 0 for σ ≤ tol")
+        raise Hint(f"you inverted every singular value, even σ = {s.min():.2g} ≤ tol = {tol:g}; "
+                   "set 1/σ to 0 for σ ≤ tol")
     if close(got, Vt.T @ np.diag(s) @ U.T):
-        return "Σ⁺ holds 1/σ_i, not σ_i"
-    if close(got, Vt.T @ np.diag(np.where(s > tol, s, 0.0)) @ U.T):
-        return "you applied the tolerance but kept σ_i; Σ⁺ holds 1/σ_i"
-    return (f"your J⁺ differs from V Σ⁺ Uᵀ by {np.abs(got - want).max():.3g} for a {m}×{n} J with singular "
-            f"values {np.round(s, 3).tolist()} and tol {tol:g} (check J·J⁺·J = J: yours is off by "
-            f"{np.abs(J @ got @ J - J).max():.3g})")
+        raise Hint("Σ⁺ holds 1/σ_i, not σ_i (with or without the tolerance)")
+    raise Hint(f"your J⁺ differs from V Σ⁺ Uᵀ by {np.abs(got - want).max():.3g} for a {m}×{n} J with singular "
+               f"values {np.round(s, 3).tolist()} and tol {tol:g} (check J·J⁺·J = J: yours is off by "
+               f"{np.abs(J @ got @ J - J).max():.3g})")
 
 
 def check_pinv(fn: Callable[..., Any], quiet: bool = False) -> Check:
@@ -81,7 +79,7 @@ def check_pinv(fn: Callable[..., Any], quiet: bool = False) -> Check:
                 raw = call(fn, J.copy(), tol)
             got = array(raw, (n, m), f"the {n} × {m} pseudoinverse J⁺")
             if not close(got, pinv_matrix(J, tol)):
-                raise Hint(_pinv_reason(got, J, tol))
+                _pinv_reason(got, J, tol)
         return ("V Σ⁺ Uᵀ on five wide Jacobians; σ ≤ tol zeroed with tol absolute (units of J), "
                 "not relative to σ_max")
 

@@ -19,7 +19,8 @@ Array = NDArray[np.float64]
 # notebook 1
 def error_vector(x: Array, t: Array) -> Array:
     """``e = t − x``."""
-    return np.asarray(t, float) - np.asarray(x, float)
+    e: Array = np.asarray(t, float) - np.asarray(x, float)
+    return e
 
 
 # notebook 2
@@ -59,7 +60,8 @@ def pinv_svd(J: Array, tol: float) -> Array:
     """``J⁺ = V Σ⁺ Uᵀ`` with ``1/σ_i`` for ``σ_i > tol`` and 0 otherwise."""
     U, s, Vt = np.linalg.svd(J, full_matrices=False)
     s_inv = np.array([1.0 / si if si > tol else 0.0 for si in s])
-    return Vt.T @ np.diag(s_inv) @ U.T
+    J_plus: Array = Vt.T @ np.diag(s_inv) @ U.T
+    return J_plus
 
 
 def right_pinv(J: Array) -> Array:

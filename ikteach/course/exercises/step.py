@@ -20,7 +20,7 @@ def check_clamp_error(fn: Callable[..., Any], quiet: bool = False) -> Check:
         rng = np.random.default_rng(7)
         for scale, d in [(5.0, 1.0), (0.2, 1.0), (3.0, 0.5)]:
             e = scale * rng.normal(size=3)
-            want = e * min(1.0, d / np.linalg.norm(e))
+            want = e * min(1.0, d / float(np.linalg.norm(e)))
             got = array(call(fn, e.copy(), d), (3,), "the clamped 3-vector")
             if close(got, want):
                 continue
@@ -50,8 +50,8 @@ def check_backtracking(fn: Callable[..., Any], quiet: bool = False) -> Check:
     step ``s`` is smaller than before it)."""
 
     def run() -> str:
-        cases = [(lambda s: abs(1 - s), 2.5), (lambda s: (s - 0.1) ** 2 + 0.5, 1.0),
-                 (lambda s: abs(1 - 0.9 * s), 0.75)]
+        cases: list[tuple[Callable[[float], float], float]] = [
+            (lambda s: abs(1 - s), 2.5), (lambda s: (s - 0.1) ** 2 + 0.5, 1.0), (lambda s: abs(1 - 0.9 * s), 0.75)]
         for f, s0 in cases:
             want = _first_decrease(f, s0)
             raw = call(fn, f, s0)
