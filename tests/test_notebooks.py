@@ -13,12 +13,20 @@ The claims of each notebook are checks inside it, so running it is testing them.
 in a temporary working directory (nothing it writes lands in the repository) with
 ``MPLBACKEND=Agg``. ``IKTEACH_NB_MAX_SECONDS`` (default 90) bounds one notebook's wall time: the
 course budget is 30 s per notebook on a quiet machine, the bound leaves room for a busy one.
-``IKTEACH_NB_SKELETONS`` (comma-separated ids, default all) runs a subset.
+``IKTEACH_NB_SKELETONS`` (comma-separated ids, default all) runs a subset. A notebook whose
+metadata says ``"ikteach": {"skeleton_independent": true}`` (it always loads its own files, as
+notebook 11 loads the homework's) runs once, on ``bundled``.
+
+Notebook 11 also runs with the reference solutions in place of its exercise placeholders: its
+"yours" column then equals the library's. ``READABLE`` notebooks are checked for what a student
+reads: at most two ``assert`` lines in cells shown on the site (the others are in cells tagged
+``remove-cell``) and no code line longer than 79 characters.
 """
 
 from __future__ import annotations
 
 import os
+import re
 import time
 from pathlib import Path
 
@@ -94,6 +102,11 @@ def _run(path: Path, tmp_path: Path) -> float:
     return seconds
 
 
+def _skeleton_independent(path: Path) -> bool:
+    meta = nbformat.read(path, as_version=4).metadata.get("ikteach", {})
+    return bool(meta.get("skeleton_independent"))
+
+
 def test_there_are_notebooks() -> None:
     assert len(NOTEBOOKS) >= 5, NOTEBOOKS
 
@@ -101,8 +114,67 @@ def test_there_are_notebooks() -> None:
 @pytest.mark.parametrize("skeleton", SKELETON_IDS)
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
 def test_notebook_runs(path: Path, skeleton: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    if skeleton != "bundled" and _skeleton_independent(path):
+        pytest.skip(f"{path.name} loads its own files: it runs once, on 'bundled'")
     skeleton_env(skeleton, monkeypatch)
     _run(path, tmp_path)
+
+
+def _with_solutions(nb: nbformat.NotebookNode, module: str) -> list[str]:
+    """Replace each exercise's placeholder function by the reference solution of the same name."""
+    done = []
+    for cell in nb.cells:
+        lines = cell.source.splitlines()
+        if cell.cell_type != "code" or not lines or not lines[0].startswith("def ") \
+                or "raise NotImplementedError" not in cell.source:
+            continue
+        name = lines[0][4:lines[0].index("(")]
+        end = next(i for i, ln in enumerate(lines) if "raise NotImplementedError" in ln)
+        cell.source = "\n".join([f"from {module} import {name}"] + lines[end + 1:])
+        done.append(name)
+    return done
+
+
+CAPSTONE = REPO / "notebooks" / "11_homework_reproduced.ipynb"
+
+
+@pytest.mark.skipif(not CAPSTONE.is_file(), reason="no capstone notebook")
+def test_capstone_with_the_reference_solutions(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """With the teachers' solutions filled in, every checker passes and "yours" equals the library's."""
+    _clean_env(monkeypatch)
+    nb = nbformat.read(CAPSTONE, as_version=4)
+    names = _with_solutions(nb, "ikteach.course.exercises.solutions_homework")
+    assert names == ["chain_jacobian", "pinv_tol", "ik_loop"], names
+    NotebookClient(nb, timeout=180, kernel_name="python3", allow_errors=True,
+                   resources={"metadata": {"path": str(tmp_path)}}).execute()
+    assert not _errors(nb), _errors(nb)
+    text = "\n".join(o.get("text", "") for c in nb.cells if c.cell_type == "code" for o in c.outputs)
+    assert text.count("✔ passed") == 3, text
+    table = next(o.data["text/markdown"] for c in nb.cells if c.cell_type == "code" for o in c.outputs
+                 if "text/markdown" in o.get("data", {}))
+    row = next(r for r in table.splitlines() if r.startswith("| step 0.5 "))
+    _, _, report, yours, library, _ = (x.strip() for x in re.split(r"(?<!\\)\|", row))
+    assert yours.split(", ")[1:] == library.split(", ")[1:], row   # same iterations and |e|
+    diffs = [float(d) for d in re.findall(r"largest difference to the library: (\S+)", text)]
+    assert len(diffs) == 2 and max(diffs) < 1e-9, text   # steps 0.5 and 0.0001, iteration by iteration
+
+
+#: notebooks held to the reading rules (the other notebooks' owners add theirs)
+READABLE = ["11_homework_reproduced"]
+
+
+@pytest.mark.parametrize("stem", READABLE)
+def test_notebook_reads_like_a_course(stem: str) -> None:
+    path = REPO / "notebooks" / f"{stem}.ipynb"
+    if not path.is_file():
+        pytest.skip(f"no {path.name}")
+    nb = nbformat.read(path, as_version=4)
+    code = [c for c in nb.cells if c.cell_type == "code"]
+    shown = [c for c in code if "remove-cell" not in c.metadata.get("tags", [])]
+    asserts = [ln for c in shown for ln in c.source.splitlines() if ln.lstrip().startswith("assert")]
+    assert len(asserts) <= 2, f"{path.name}: {len(asserts)} asserts a student sees:\n" + "\n".join(asserts)
+    long = [ln for c in code for ln in c.source.splitlines() if len(ln) > 79]
+    assert not long, f"{path.name}: code lines longer than 79 characters:\n" + "\n".join(long)
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
