@@ -1,8 +1,13 @@
-"""Shared test helpers: where the real mocap files live (``../shared/data``) and how to count them.
+"""Shared test helpers: where the real mocap files live and how to count them.
 
-``DATA`` is the folder of real CMU / course files, found relative to the repository root (never
-copied into the repository). Tests that need it use the ``data`` fixture (or ``needs_data``), which
-skips with a clear reason only when the folder is absent.
+``DATA`` is ``tests/data``: real CMU / course files (and ``wild/``: files from other writers) that
+ship with the repository, so a fresh clone runs the real-file tests. ``SHARED`` is
+``../shared/data`` next to the repository when it is there: it only adds further cases (files
+whose licence does not allow redistribution); :func:`data_path` looks in ``DATA`` first, then in
+``SHARED``, and skips with the reason when a file is in neither.
+
+The CMU files: the data used in these tests was obtained from mocap.cs.cmu.edu. The database was
+created with funding from NSF EIA-0196217.
 """
 
 from __future__ import annotations
@@ -12,8 +17,10 @@ from pathlib import Path
 import pytest
 
 REPO = Path(__file__).resolve().parent.parent
-DATA = (REPO / ".." / "shared" / "data").resolve()
-DATA_MISSING_REASON = f"real mocap test data not found at {DATA} (expected ../shared/data next to the repository)"
+DATA = REPO / "tests" / "data"
+SHARED = (REPO / ".." / "shared" / "data").resolve()
+DATA_MISSING_REASON = f"real mocap test data not found at {DATA} (it ships with the repository)"
+SHARED_MISSING_REASON = f"optional extra test data not found at {SHARED} (../shared/data next to the repository)"
 
 needs_data = pytest.mark.skipif(not DATA.is_dir(), reason=DATA_MISSING_REASON)
 
@@ -31,17 +38,27 @@ BVH_FILES = ["bvh/02_01.bvh"]
 
 @pytest.fixture(scope="session")
 def data() -> Path:
-    """The real data folder; skips (with the reason) when ``../shared/data`` is absent."""
+    """The shipped real data folder (``tests/data``)."""
     if not DATA.is_dir():
         pytest.skip(DATA_MISSING_REASON)
     return DATA
 
 
 def data_path(rel: str) -> Path:
-    """``DATA / rel``, skipping the calling test when the data folder is absent."""
-    if not DATA.is_dir():
-        pytest.skip(DATA_MISSING_REASON)
-    return DATA / rel
+    """``rel`` in ``tests/data``, else in ``../shared/data``; skips the calling test (saying why)
+    when the file is in neither."""
+    for base in (DATA, SHARED):
+        if (base / rel).is_file():
+            return base / rel
+    pytest.skip(f"{rel}: not in {DATA} and {SHARED_MISSING_REASON}")
+
+
+def shared_files(pattern: str) -> list[str]:
+    """Files of ``../shared/data`` matching ``pattern`` that ``tests/data`` does not have (extra cases)."""
+    if not SHARED.is_dir():
+        return []
+    found = (p.relative_to(SHARED) for p in SHARED.glob(pattern))
+    return sorted(str(rel) for rel in found if not (DATA / rel).exists())
 
 
 # -- independent plain-text readers (tests only; deliberately not the library's parsers) ---------

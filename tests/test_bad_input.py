@@ -1,6 +1,6 @@
 """Malformed files: each raises :class:`ikteach.IKFileError` naming the file, the exact line and the problem.
 
-Every broken file is made in ``tmp_path`` from a real file in ``../shared/data``; the expected line is
+Every broken file is made in ``tmp_path`` from a real file in ``tests/data``; the expected line is
 found in the mutated text itself. The command line prints the same message to stderr and exits 2.
 A hypothesis test mutates the real files at random: the readers raise nothing but IKFileError and
 never return a NaN.

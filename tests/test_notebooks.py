@@ -5,7 +5,7 @@ The skeletons (``SKELETONS``; each is a set of ``IKTEACH_*`` variables that ``co
 reads): ``bundled`` (the humanoid shipped with the package, no variable set), ``course`` (the
 homework files ``nycu_skeleton.asf`` + ``nycu_IK.amc`` at scale 0.4), ``cmu07`` (CMU subject 07's
 ASF with its walk, ``07_05-walk.amc``) and ``bvh02`` (the BVH conversion of CMU 02_01). The last
-three come from ``../shared/data`` and are skipped when it is missing. Every notebook runs on all
+three ship in ``tests/data`` (CMU data: mocap.cs.cmu.edu, NSF EIA-0196217). Every notebook runs on all
 four: a notebook's claims that depend on the data state their condition and print what they found
 instead of failing.
 
@@ -35,8 +35,8 @@ import pytest
 from nbclient import NotebookClient
 
 REPO = Path(__file__).resolve().parent.parent
-DATA = (REPO / ".." / "shared" / "data").resolve()
-DATA_MISSING_REASON = f"course data not found at {DATA} (expected ../shared/data next to the repository)"
+DATA = REPO / "tests" / "data"  # the course files ship with the repository (CMU data: mocap.cs.cmu.edu, NSF EIA-0196217)
+DATA_MISSING_REASON = f"course data not found at {DATA} (it ships with the repository)"
 NOTEBOOKS = sorted((REPO / "notebooks").glob("*.ipynb"))
 IDS = [p.stem for p in NOTEBOOKS]
 MAX_SECONDS = float(os.environ.get("IKTEACH_NB_MAX_SECONDS", "90"))

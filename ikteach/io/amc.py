@@ -20,9 +20,7 @@ lines, so memory stays near twice the motion itself (the array, and the copy the
 from __future__ import annotations
 
 import math
-import re
 import warnings
-from collections.abc import Iterable
 from dataclasses import replace
 from pathlib import Path
 
@@ -31,30 +29,29 @@ from numpy.typing import NDArray
 
 from ..errors import IKFileError, IKFileWarning, ParameterError
 from ..model.skeleton import ROT_DOFS, Motion, Skeleton
+from .amc_fast import FrameTemplate, match_frames
 from .amc_layout import AmcHeader, AmcLayout, BoneIndex, layout
 from .asf_link import REACH_LIMIT
-from .text import finite, iter_lines, strip_comment
+from .text import TextLines, finite, strip_comment
 
-CHUNK_LINES = 8192
+CHUNK_LINES = 8192  # careful path: lines converted per NumPy call
+BLOCK_LINES = 16384  # lines read per block
+FIRST_BLOCK_LINES = 256  # until the first frame's structure is known (then the fast path can start)
 DROPPED_QUIET = 1e-3  # dropped :FORCE-ALL-JOINTS-BE-3DOF values up to this size (file units) are round-off
-_FRAME_LINE = re.compile(rb"(?m)^[ \t]*-?[0-9]+[ \t]*\r?$")
 _KEYWORDS = {":FULLY-SPECIFIED", ":DEGREES", ":RADIANS", ":FORCE-ALL-JOINTS-BE-3DOF"}
 
 
-def count_frame_lines(path: Path) -> int:
-    """How many lines of the file are a bare integer (the frame lines), counted on the bytes in
-    blocks: the reader's first guess of the number of frames (it grows the array if wrong)."""
-    n, tail = 0, b""
+def count_lines(path: Path) -> int:
+    """The number of line ends in the file (a byte count, fast): with the first frame's number of
+    lines it gives the number of frames, so the array is allocated once at its final size."""
+    n = 0
     try:
         with path.open("rb") as fh:
             while block := fh.read(1 << 24):
-                block = tail + block
-                cut = block.rfind(b"\n") + 1
-                n += len(_FRAME_LINE.findall(block, 0, cut))
-                tail = block[cut:]
+                n += block.count(b"\n")
     except OSError:
         return 0  # the reader reports the problem
-    return n + len(_FRAME_LINE.findall(tail))
+    return n
 
 
 def _header(path: Path, ln: int, s: str, h: AmcHeader) -> AmcHeader:
@@ -69,63 +66,105 @@ def _header(path: Path, ln: int, s: str, h: AmcHeader) -> AmcHeader:
 
 
 class AmcReader:
-    """The state of one pass over an AMC file (see :func:`load_amc`)."""
+    """The state of one pass over an AMC file (see :func:`load_amc`).
 
-    def __init__(self, path: Path, sk: Skeleton, strict: bool, capacity: int) -> None:
+    Lines come in blocks. In each block, whole frames that repeat the first frame's structure are
+    read by the fast path (:func:`~ikteach.io.amc_fast.match_frames`); every other line goes
+    through the careful path (:meth:`careful`), which checks one line at a time and collects
+    the values of a chunk of lines before converting them in one NumPy call (:meth:`_flush`)."""
+
+    def __init__(self, path: Path, sk: Skeleton, strict: bool, n_lines: int) -> None:
         self.path, self.sk, self.strict = path, sk, strict
         self.header = AmcHeader(degrees=sk.meta.get("angle_unit", "deg") == "deg" if sk.fmt == "asf" else True)
         self.lay: AmcLayout | None = None
-        self.frames = np.zeros((max(capacity, 1), sk.n_dof + 1))
-        self.numbers: list[int] = []
-        self.number_lines: list[int] = []
-        # the current chunk: per bone line its slot, line number and value tokens; per frame its first line
+        self.index: BoneIndex | None = None
+        self.width1: list[int] = []  # 1 + values per line, per slot
+        self.seen: list[int] = []  # per slot: the frame (row) it was last seen in, and the line
+        self.seen_line: list[int] = []
+        self.n_lines = n_lines
+        self.frames = np.zeros((16, sk.n_dof))
+        self.nums = np.zeros(16, dtype=np.int64)
+        self.n = 0  # frames so far (the last one may still be open in the careful path)
+        self.open_frame = False
+        self.last_line = 0  # line of the last frame number
+        self.template: FrameTemplate | None = None
+        # the careful path's chunk: per bone line its slot, line number and value tokens; per frame its first line
         self.slots: list[int] = []
         self.lnos: list[int] = []
         self.tokens: list[str] = []
         self.frame_starts: list[int] = []
-        self.chunk_first_frame = 0
-        self.fills: list[tuple[int, int, int]] = []  # (frame, slot, line) kept from the frame before
+        self.chunk_row = 0  # the row of the chunk's first frame
+        self.fills: list[tuple[int, int]] = []  # (row, slot) to keep from the frame before
         self.dropped = (0.0, 0)  # (largest |value| dropped by :FORCE-ALL-JOINTS-BE-3DOF, its line)
 
-    # -- the per-line loop --------------------------------------------------------------------
-    def read(self, lines: Iterable[str]) -> None:
-        index: BoneIndex | None = None
-        seen: list[int] = []
-        seen_line: list[int] = []
-        width1: list[int] = []
-        frame = -1
-        for ln, raw in enumerate(lines, start=1):
+    # -- blocks -----------------------------------------------------------------------------------
+    def read(self, src: TextLines) -> None:
+        while lines := src.block(BLOCK_LINES if self.template is not None else FIRST_BLOCK_LINES):
+            first = src.line - len(lines) + 1
+            i = 0
+            if self.template is not None:
+                i = next((j for j, s in enumerate(lines) if s.strip().isdigit()), len(lines))
+                self.careful(lines[:i], first)
+                i += self._fast(lines[i:], first + i)
+            self.careful(lines[i:], first + i)
+        self._end_frame()
+        self._flush()
+
+    def _fast(self, lines: list[str], first: int) -> int:
+        """Read whole template frames at the start of ``lines``; the number of lines read."""
+        t = self.template
+        assert t is not None and self.lay is not None
+        got = match_frames(t, lines, int(self.nums[self.n - 1]) if self.n else -(2**62))
+        if got is None:
+            return 0
+        numbers, vals = got
+        self._end_frame()
+        self._flush()
+        rows = np.arange(self.n, self.n + len(numbers))
+        line_of = (first + t.lines * (rows - self.n)[:, None] + 1 + np.repeat(np.arange(len(t.widths)), t.widths))
+        if not self._convert(vals.reshape(-1), np.tile(t.cols, len(numbers)), line_of.reshape(-1)):
+            return 0
+        self._grow(self.n + len(numbers))
+        keep = t.cols < self.lay.n_dof
+        self.frames[self.n : self.n + len(numbers), t.cols[keep]] = vals[:, keep]
+        self.nums[self.n : self.n + len(numbers)] = numbers
+        self.n += len(numbers)
+        self.chunk_row = self.n
+        self.last_line = first + t.lines * (len(numbers) - 1)
+        return t.lines * len(numbers)
+
+    # -- the careful path, line by line -----------------------------------------------------------
+    def careful(self, lines: list[str], first: int) -> None:
+        seen, seen_line, width1 = self.seen, self.seen_line, self.width1
+        row = self.n - 1
+        for ln, raw in enumerate(lines, start=first):
             s = strip_comment(raw) if "#" in raw else raw.strip()
             if not s:
                 continue
             toks = s.split()
-            slot = index.exact.get(toks[0]) if index is not None else None
+            slot = self.index.exact.get(toks[0]) if self.index is not None else None
             if slot is None:
-                slot = self._other(ln, s, toks, index)
-                if index is None and self.lay is not None:
-                    index, width1 = BoneIndex(self.lay), [int(w) + 1 for w in self.lay.widths]
-                    seen, seen_line = [-1] * len(width1), [0] * len(width1)
+                slot = self._other(ln, s, toks)
+                seen, seen_line, width1 = self.seen, self.seen_line, self.width1
+                row = self.n - 1
                 if slot is None:
-                    frame = len(self.numbers) - 1
                     continue
-            if seen[slot] == frame:
-                raise IKFileError(self.path, ln, f"bone {toks[0]!r} appears twice in frame {self.numbers[-1]} "
+            if seen[slot] == row:
+                raise IKFileError(self.path, ln, f"bone {toks[0]!r} appears twice in frame {self.nums[row]} "
                                                  f"(first at line {seen_line[slot]})")
-            seen[slot], seen_line[slot] = frame, ln
+            seen[slot], seen_line[slot] = row, ln
             if len(toks) != width1[slot]:
                 self._count_error(ln, toks, slot)
             if width1[slot] > 1:
                 self.slots.append(slot)
                 self.lnos.append(ln)
                 self.tokens += toks[1:]
-        self._end_frame()
-        self._flush()
 
-    def _other(self, ln: int, s: str, toks: list[str], index: BoneIndex | None) -> int | None:
+    def _other(self, ln: int, s: str, toks: list[str]) -> int | None:
         """A line that is not a known bone: a header keyword, a frame number, a bone spelled in
         another case (its slot), or an error."""
         if s[0] == ":":
-            if self.numbers:
+            if self.n:
                 raise IKFileError(self.path, ln, f"header keyword {s!r} after the first frame")
             self.header = _header(self.path, ln, s, self.header)
             return None
@@ -133,9 +172,9 @@ class AmcReader:
         if len(toks) == 1 and name.isascii() and name.lstrip("-").isdigit():
             self._new_frame(ln, int(name))
             return None
-        if index is None:
+        if self.index is None:
             raise IKFileError(self.path, ln, f"{s[:40]!r} before the first frame number")
-        slot = index.lookup(name)
+        slot = self.index.lookup(name)
         if slot is None:
             raise IKFileError(self.path, ln, f"bone {name!r} is not in the skeleton {self.sk.name!r}")
         return slot
@@ -149,39 +188,61 @@ class AmcReader:
             what += f", so {s.width} values under :FORCE-ALL-JOINTS-BE-3DOF,"
         raise IKFileError(self.path, ln, f"{what} but the line has {len(toks) - 1} values")
 
-    # -- frames ---------------------------------------------------------------------------------
-    def _new_frame(self, ln: int, n: int) -> None:
+    # -- frames -----------------------------------------------------------------------------------
+    def _start(self) -> None:
+        """At the first frame line: the header is complete, so the layout is known."""
+        self.lay = layout(self.sk, self.header)
+        self.index = BoneIndex(self.lay)
+        self.width1 = [int(w) + 1 for w in self.lay.widths]
+        self.seen, self.seen_line = [-1] * len(self.width1), [0] * len(self.width1)
+
+    def _new_frame(self, ln: int, number: int) -> None:
         if self.lay is None:
-            self.lay = layout(self.sk, self.header)
-        if self.numbers:
-            if n <= self.numbers[-1]:
-                raise IKFileError(self.path, ln, f"frame number {n} does not follow frame {self.numbers[-1]}")
+            self._start()
+        if self.n:
+            if number <= self.nums[self.n - 1]:
+                raise IKFileError(self.path, ln, f"frame number {number} does not follow frame {self.nums[self.n - 1]}")
             self._end_frame()
+            if self.n == 1:
+                self.template = self._template()
+                per_frame = self.template.lines if self.template else 1 + len(self.slots)
+                self._grow(1 + max(0, self.n_lines - ln + 1) // per_frame, exact=True)
         if len(self.slots) >= CHUNK_LINES:
             self._flush()
-        self.numbers.append(n)
-        self.number_lines.append(ln)
+        self._grow(self.n + 1)
+        self.nums[self.n] = number
+        self.n += 1
+        self.open_frame = True
+        self.last_line = ln
         self.frame_starts.append(len(self.slots))
+
+    def _template(self) -> FrameTemplate | None:
+        """The first frame's structure, if it has every bone (else the fast path stays off)."""
+        assert self.lay is not None
+        lay, slots = self.lay, self.slots[self.frame_starts[-1]:] if self.frame_starts else []
+        if len(slots) != lay.expected:
+            return None
+        cols = np.concatenate([lay.colmap[k, : lay.widths[k]] for k in slots])
+        return FrameTemplate(tuple(lay.slots[k].name for k in slots), tuple(int(lay.widths[k]) for k in slots), cols)
 
     def _end_frame(self) -> None:
         """After the last line of a frame: are all bones there (under :FULLY-SPECIFIED)?"""
-        if not self.numbers or self.lay is None or not self.header.fully_specified:
+        if not self.open_frame or self.lay is None:
             return
-        if len(self.slots) - self.frame_starts[-1] == self.lay.expected:
+        self.open_frame = False
+        if not self.header.fully_specified or len(self.slots) - self.frame_starts[-1] == self.lay.expected:
             return
-        f = len(self.numbers) - 1
         present = set(self.slots[self.frame_starts[-1]:])
         missing = [k for k, s in enumerate(self.lay.slots) if s.width and k not in present]
         names = ", ".join(self.lay.slots[k].name for k in missing)
-        ln = self.number_lines[-1]
-        what = f"frame {self.numbers[-1]} has no line for bone(s) {names} (the file says :FULLY-SPECIFIED)"
+        what = f"frame {self.nums[self.n - 1]} has no line for bone(s) {names} (the file says :FULLY-SPECIFIED)"
         if self.strict:
-            raise IKFileError(self.path, ln, what)
-        kept = "kept the previous frame's values" if f > 0 else "left at the rest value 0 (first frame)"
-        warnings.warn(IKFileWarning(self.path, ln, f"{what}; {kept}"), stacklevel=4)
-        self.fills += [(f, k, ln) for k in missing]
+            raise IKFileError(self.path, self.last_line, what)
+        kept = "kept the previous frame's values" if self.n > 1 else "left at the rest value 0 (first frame)"
+        warnings.warn(IKFileWarning(self.path, self.last_line, f"{what}; {kept}"), stacklevel=5)
+        self.fills += [(self.n - 1, k) for k in missing]
 
-    # -- chunks ---------------------------------------------------------------------------------
+    # -- chunks of the careful path -----------------------------------------------------------------
     def _values(self, lay: AmcLayout, w: NDArray[np.intp]) -> NDArray[np.float64]:
         """The chunk's tokens as floats; on a bad token, the line and the token are named."""
         try:
@@ -200,69 +261,76 @@ class AmcReader:
     def _flush(self) -> None:
         """Convert the chunk and scatter it into ``frames`` (vectorised; no per-value Python)."""
         lay = self.lay
-        if lay is None or not self.frame_starts:
-            return
-        slots = np.array(self.slots, dtype=np.intp)
-        w = lay.widths[slots]
-        vals = self._values(lay, w)
-        starts = np.array(self.frame_starts + [len(self.slots)], dtype=np.intp)
-        rows = np.repeat(np.arange(len(starts) - 1) + self.chunk_first_frame, np.diff(starts))
-        first = np.cumsum(w) - w
-        k = np.arange(vals.size) - np.repeat(first, w)
-        col = lay.colmap[np.repeat(slots, w), k]
-        self._convert(lay, vals, col, np.repeat(np.arange(len(w)), w))
-        self._grow(self.chunk_first_frame + len(self.frame_starts))
-        self.frames.reshape(-1)[np.repeat(rows, w) * (lay.n_dof + 1) + col] = vals
-        self._apply_fills()
-        self.chunk_first_frame += len(starts) - 1
+        if lay is not None and self.frame_starts:
+            slots = np.array(self.slots, dtype=np.intp)
+            w = lay.widths[slots]
+            vals = self._values(lay, w)
+            starts = np.array(self.frame_starts + [len(self.slots)], dtype=np.intp)
+            rows = np.repeat(np.arange(len(starts) - 1) + self.chunk_row, np.diff(starts))
+            k = np.arange(vals.size) - np.repeat(np.cumsum(w) - w, w)
+            col = lay.colmap[np.repeat(slots, w), k]
+            lnos = np.repeat(np.array(self.lnos, dtype=np.intp), w)
+            self._convert(vals, col, lnos, careful=True)
+            keep = col < lay.n_dof
+            self.frames.reshape(-1)[(np.repeat(rows, w) * lay.n_dof + col)[keep]] = vals[keep]
+            self._apply_fills()
+        self.chunk_row = self.n
         self.slots, self.lnos, self.tokens, self.frame_starts = [], [], [], []
 
-    def _convert(self, lay: AmcLayout, vals: NDArray[np.float64], col: NDArray[np.intp],
-                 line_of: NDArray[np.intp]) -> None:
-        """Degrees → radians, translations × scale (refusing those FK could not compute with),
-        and note the largest value dropped by :FORCE-ALL-JOINTS-BE-3DOF."""
-        rot = lay.is_rot[col]
+    def _convert(self, vals: NDArray[np.float64], col: NDArray[np.intp], lnos: NDArray[np.intp],
+                 careful: bool = False) -> bool:
+        """Degrees → radians, translations × scale, in place; note the largest value dropped by
+        :FORCE-ALL-JOINTS-BE-3DOF. A translation too far out for FK is an error in the careful
+        path (naming its line) and ``False`` in the fast path (which then leaves it to the other)."""
+        assert self.lay is not None
+        rot = self.lay.is_rot[col]
         if self.header.degrees:
             vals[rot] = np.radians(vals[rot])
-        trans = ~rot & (col < lay.n_dof)
+        trans = ~rot & (col < self.lay.n_dof)
         vals[trans] *= self.sk.scale
         too_far = trans & ~(np.abs(vals) <= REACH_LIMIT)
         if too_far.any():
+            if not careful:
+                return False
             i = int(np.argmax(too_far))
-            raise IKFileError(self.path, self.lnos[int(line_of[i])],
-                              f"translation {self.tokens[i]} is too far out to compute with "
-                              f"(beyond {REACH_LIMIT:g}); forward kinematics would overflow")
-        dropped = col == lay.n_dof
+            raise IKFileError(self.path, int(lnos[i]), f"translation {self.tokens[i]} is too far out to compute with "
+                                                       f"(beyond {REACH_LIMIT:g}); forward kinematics would overflow")
+        dropped = col == self.lay.n_dof
         if dropped.any():
             i = int(np.argmax(np.where(dropped, np.abs(vals), -1.0)))
             if abs(vals[i]) > self.dropped[0]:
-                self.dropped = (float(abs(vals[i])), self.lnos[int(line_of[i])])
+                self.dropped = (float(abs(vals[i])), int(lnos[i]))
+        return True
 
-    def _grow(self, rows: int) -> None:
+    def _grow(self, rows: int, exact: bool = False) -> None:
+        """Room for ``rows`` frames: exactly (the estimate from the line count) or with 50 % spare."""
         if rows > len(self.frames):
-            bigger = np.zeros((max(rows, len(self.frames) * 3 // 2 + 16), self.frames.shape[1]))
-            bigger[: len(self.frames)] = self.frames
-            self.frames = bigger
+            n = rows if exact else max(rows, len(self.frames) * 3 // 2 + 16)
+            self.frames = np.concatenate([self.frames, np.zeros((n - len(self.frames), self.sk.n_dof))])
+            self.nums = np.concatenate([self.nums, np.zeros(n - len(self.nums), dtype=np.int64)])
 
     def _apply_fills(self) -> None:
-        for f, slot, _ in self.fills:
-            if f > 0 and f < self.chunk_first_frame + len(self.frame_starts):
-                cols = list(self.lay.slots[slot].cols) if self.lay else []
-                self.frames[f, cols] = self.frames[f - 1, cols]
-        self.fills = [x for x in self.fills if x[0] >= self.chunk_first_frame + len(self.frame_starts)]
+        """Bones missing from a frame keep the previous frame's values (in frame order)."""
+        assert self.lay is not None
+        for row, slot in self.fills:
+            cols = list(self.lay.slots[slot].cols)
+            if row > 0:
+                self.frames[row, [c for c in cols if c < self.lay.n_dof]] = \
+                    self.frames[row - 1, [c for c in cols if c < self.lay.n_dof]]
+        self.fills = []
 
     def motion(self, frame_time: float) -> Motion:
-        if not self.numbers:
+        if not self.n:
             raise IKFileError(self.path, None, "no frames (expected a frame number line, then bone lines)")
         if self.dropped[0] > DROPPED_QUIET:
             unit = "degrees" if self.header.degrees else "radians"
             warnings.warn(IKFileWarning(self.path, self.dropped[1], (
                 f"values for rotations the skeleton's bones do not have (:FORCE-ALL-JOINTS-BE-3DOF) were dropped; "
                 f"the largest, {self.dropped[0]:.6g} {unit}, is on this line")), stacklevel=3)
-        n = len(self.numbers)
-        view = self.frames[:n, : self.sk.n_dof]
+        frames = self.frames[: self.n] if self.n > 0.9 * len(self.frames) else self.frames[: self.n].copy()
         self.frames = np.empty((0, 0))
-        return Motion(self.sk, view, np.array(self.numbers), frame_time=frame_time, source=str(self.path))
+        frames.setflags(write=False)
+        return Motion(self.sk, frames, self.nums[: self.n].copy(), frame_time=frame_time, source=str(self.path))
 
 
 def load_amc(path: str | Path, sk: Skeleton, frame_time: float = 1.0 / 120.0, strict: bool = False) -> Motion:
@@ -276,8 +344,9 @@ def load_amc(path: str | Path, sk: Skeleton, frame_time: float = 1.0 / 120.0, st
     if not (isinstance(frame_time, (int, float)) and math.isfinite(frame_time) and frame_time > 0):
         raise ParameterError(f"frame_time must be a positive number of seconds, got {frame_time!r}")
     path = Path(path)
-    reader = AmcReader(path, sk, strict, count_frame_lines(path))
-    reader.read(iter_lines(path, "AMC"))
+    reader = AmcReader(path, sk, strict, count_lines(path))
+    with TextLines(path, "AMC") as src:
+        reader.read(src)
     return reader.motion(frame_time)
 
 

@@ -21,6 +21,7 @@ import codecs
 import io
 import math
 from collections.abc import Iterator
+from itertools import islice
 from pathlib import Path
 from types import TracebackType
 from typing import BinaryIO
@@ -122,27 +123,29 @@ class TextLines:
     def block(self, n: int) -> list[str]:
         """The next ``n`` lines at most (fewer at the end of the file; ``[]`` after it)."""
         try:
-            lines = self._fh.readlines() if n < 0 else [s for s in (self._fh.readline() for _ in range(n)) if s]
+            text = "".join(self._fh.readlines() if n < 0 else islice(self._fh, n))  # C loops, not Python ones
         except UnicodeDecodeError as exc:
             raise IKFileError(self.path, self.line + 1, f"not valid {exc.encoding.upper()} text "
                                                         f"({exc.reason})") from None
         except OSError as exc:
             raise IKFileError(self.path, self.line + 1, f"cannot read: {exc.strerror}") from None
-        out = [s[:-1] if s.endswith("\n") else s for s in lines]
-        self._check(out)
+        out = text.split("\n") if text else []
+        if out and out[-1] == "":
+            out.pop()  # the line end of the last line
+        self._check(text)
         self.line += len(out)
         if not out and not self._content:
             raise IKFileError(self.path, None, f"the file is empty; expected {article(self.kind)} file")
         return out
 
-    def _check(self, lines: list[str]) -> None:
+    def _check(self, text: str) -> None:
         """NUL bytes are binary data; note whether the file has any content yet."""
-        for k, s in enumerate(lines):
-            if "\x00" in s:
-                raise IKFileError(self.path, self.line + k + 1,
-                                  f"binary data (NUL byte): this is not {article(self.kind)} text file")
-            if not self._content and not s.isspace() and s:
-                self._content = True
+        k = text.find("\x00")
+        if k >= 0:
+            raise IKFileError(self.path, self.line + text.count("\n", 0, k) + 1,
+                              f"binary data (NUL byte): this is not {article(self.kind)} text file")
+        if not self._content and text.strip():
+            self._content = True
 
 
 def iter_lines(path: str | Path, kind: str) -> Iterator[str]:
