@@ -38,31 +38,35 @@ def _cases(n: int, seed: int = 0) -> dict[str, np.ndarray]:
     return dict(err=err, err0=err0, ago=ago, gap=gap, beyond=gap > -np.inf, moved=moved, q=q, since=since)
 
 
-@pytest.mark.parametrize("rule", [S.StopRule(), S.StopRule(tol=1e-3, patience=None, window=3, stall_tol=1e-10),
-                                  S.StopRule(patience=0, window=0, progress_tol=0.0)])
+@pytest.mark.parametrize("rule", [S.StopRule(max_iter=30),
+                                  S.StopRule(tol=1e-3, max_iter=30, patience=None, window=3, stall_tol=1e-10),
+                                  S.StopRule(max_iter=30, patience=0, window=0, progress_tol=0.0)])
 @pytest.mark.parametrize("limits", [False, True])
-def test_after_step_on_arrays_equals_after_step_on_floats(rule, limits) -> None:
+@pytest.mark.parametrize("it", [1, 29, 30])
+def test_after_step_on_arrays_equals_after_step_on_floats(rule, limits, it) -> None:
     c = _cases(4000)
     lo, hi = np.full(4, -1.0), np.full(4, 0.5)
     held = S.at_limit_many(c["q"], lo, hi) if limits else np.zeros(len(c["err"]), dtype=bool)
-    many = rule.after_step_many(c["err"], c["ago"], c["gap"], c["beyond"], c["since"], c["moved"],
+    many = rule.after_step_many(c["err"], it, c["ago"], c["gap"], c["beyond"], c["since"], c["moved"],
                                 np.linalg.norm(c["q"], axis=1), held, c["err0"])
     for i in range(len(many)):
-        one = rule.after_step(float(c["err"][i]), float(c["ago"][i]), float(c["gap"][i]), bool(c["beyond"][i]),
+        one = rule.after_step(float(c["err"][i]), it, float(c["ago"][i]), float(c["gap"][i]), bool(c["beyond"][i]),
                               int(c["since"][i]), float(c["moved"][i]), c["q"][i].tolist(),
                               (lo.tolist(), hi.tolist()) if limits else None, float(c["err0"][i]))
         assert (one or S.GO_ON) == many[i], (i, {k: v[i] for k, v in c.items()})
     # every reason of the table occurs among the cases, so each branch was compared
-    want = {"numerical", "unreachable", "diverged", "stalled", S.GO_ON} | ({"limits"} if limits else set())
+    want = {"numerical", "converged", "unreachable", "diverged", "stalled"} | ({"limits"} if limits else set())
+    if rule.patience != 0:  # patience 0 stops every finite case with a stuck reason first
+        want |= {"max_iter"} if it == rule.max_iter else {S.GO_ON}
     assert want <= set(many)
 
 
-def test_before_step_and_the_small_tests_on_arrays_equal_floats() -> None:
+def test_at_start_and_the_small_tests_on_arrays_equal_floats() -> None:
     c = _cases(3000, seed=1)
-    rule = S.StopRule(max_iter=7)
-    for it in (0, 6, 7, 8):
-        many = rule.before_step_many(c["err"], it, c["beyond"])
-        one = [rule.before_step(float(e), it, bool(b)) or S.GO_ON for e, b in zip(c["err"], c["beyond"], strict=True)]
+    for max_iter in (0, 7):
+        rule = S.StopRule(max_iter=max_iter)
+        many = rule.at_start_many(c["err"], c["beyond"])
+        one = [rule.at_start(float(e), bool(b)) or S.GO_ON for e, b in zip(c["err"], c["beyond"], strict=True)]
         assert list(many) == one
     best = c["err"] * np.random.default_rng(2).choice([1.0, 1 + 1e-10, 1 + 1e-8, 0.5], len(c["err"]))
     np.testing.assert_array_equal(S.improves_many(c["err"], best),

@@ -32,7 +32,7 @@ from ..model.skeleton import Pose, Skeleton
 from .problem import IKProblem, ik_problem
 from .rules import SOLVERS, Rule
 from .step import rule_params
-from .stopping import GO_ON, Reasons, StopRule, at_limit_many, improves_many
+from .stopping import GO_ON, Reasons, StopRule, at_limit_many, improves_many, stop_rule
 
 Array = NDArray[np.float64]
 BATCH_METHODS = tuple(name for name, rule in SOLVERS.items() if rule.damped)
@@ -162,11 +162,10 @@ def iterate_many(problem: IKProblem, rule: Rule, params: dict[str, object], step
     e2 = np.einsum("nm,nm->n", e, e)
     trace = _BatchTrace(Q, np.sqrt(e2), stop.window)
     act = np.arange(N)
+    keep = trace.finish(act, stop.at_start_many(trace.err0, beyond), trace.err0)
+    act, e, e2, J = act[keep], e[keep], e2[keep], J[keep]
     it = 0
     while act.size:
-        err = np.sqrt(e2)
-        keep = trace.finish(act, stop.before_step_many(err, it, beyond[act]), err)
-        act, e, e2, J = act[keep], e[keep], e2[keep], J[keep]
         dq, why = damped_steps(rule, params, J, e, e2)
         ok = trace.finish(act, why, np.sqrt(e2))
         act, dq = act[ok], dq[ok]
@@ -184,7 +183,7 @@ def iterate_many(problem: IKProblem, rule: Rule, params: dict[str, object], step
         err = np.sqrt(e2)
         ago = trace.record(act, it, Qa, err)
         held = at_limit_many(Qa, lo, hi) if problem.limits else np.zeros(len(act), dtype=bool)
-        why = stop.after_step_many(err, ago, gap[act], beyond[act], trace.since[act], moved,
+        why = stop.after_step_many(err, it, ago, gap[act], beyond[act], trace.since[act], moved,
                                    np.linalg.norm(Qa, axis=1), held, trace.err0[act])
         keep = trace.finish(act, why, err)
         act, e, e2, J = act[keep], e[keep], e2[keep], J[keep]
@@ -209,7 +208,7 @@ def solve_batch(sk: Skeleton, pose: Pose | ArrayLike | None, targets: ArrayLike,
         raise ParameterError(f"unknown batch method {method!r}; choose one of {', '.join(BATCH_METHODS)}")
     if not (isinstance(step, (int, float)) and math.isfinite(step) and step > 0):
         raise ParameterError(f"step must be a positive finite number, got {step!r}")
-    stop = StopRule(tol, max_iter, stall_tol, patience, window, progress_tol)
+    stop = stop_rule(tol, max_iter, stall_tol, patience, window, progress_tol)
     problem = ik_problem(sk, pose, targets, chain, start=start, end=end, limits=limits, batch=True)
     params = rule_params(lam, {"wbar": wbar})
     tr = iterate_many(problem, SOLVERS[method], params, float(step), stop)

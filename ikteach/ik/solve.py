@@ -30,7 +30,7 @@ from .linesearch import Armijo
 from .problem import IKProblem, ik_problem
 from .result import IKResult
 from .step import Halt, JacobianFn, Step, make_step
-from .stopping import REASONS, Reason, StopRule, at_limit, stuck
+from .stopping import REASONS, Reason, StopRule, at_limit, stop_rule, stuck
 from .trace import Trace
 
 Array = NDArray[np.float64]
@@ -47,25 +47,25 @@ def iterate(problem: IKProblem, step: Step, stop: StopRule, record_poses: bool =
     e = [a - b for a, b in zip(tl, x, strict=True)]
     err = math.hypot(*e)
     trace = Trace(q, err, x, n_eff=problem.chain.n_effectors, steps=line_search,
-                  full_theta=kin.full_theta if record_poses else None)
-    it = 0
-    while (reason := stop.before_step(err, it, beyond)) is None:
+                  full_theta=kin.full_theta if record_poses else None, window=stop.window)
+    it, err0 = 0, err
+    reason = stop.at_start(err, beyond)
+    while reason is None:
         try:
             q, moved, s = step(q, e, err, J)
         except Halt as halt:
             if halt.reason is not None:
                 return halt.reason, halt.message, it, trace
-            why = stuck(beyond, bounds is not None and at_limit(q, *bounds), err, trace.errors[0])
+            why = stuck(beyond, bounds is not None and at_limit(q, *bounds), err, err0)
             return why, halt.message if why == "stalled" else "", it, trace
         it += 1
         x, J = kin.point_rows(q, jac=step.needs_jacobian)
         e = [a - b for a, b in zip(tl, x, strict=True)]
         err = math.hypot(*e)
         trace.record(q, err, moved, x, s)
-        reason = stop.after_step(err, trace.error_ago(stop.window), gap, beyond, trace.since_best, moved, q, bounds,
-                                 trace.errors[0])
-        if reason is not None:
-            return reason, "the pose became non-finite" if reason == "numerical" else "", it, trace
+        reason = stop.after_step(err, it, trace.error_ago, gap, beyond, trace.since_best, moved, q, bounds, err0)
+    if reason == "numerical":
+        return reason, "the pose became non-finite", it, trace
     if reason == "converged":
         trace.converged_at(q, err)
     return reason, "", it, trace
@@ -130,7 +130,7 @@ def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain:
     mover = make_step(problem, method, step=step, lam=lam, clamp_error=clamp_error, clamp_angle=clamp_angle,
                       secondary=secondary, jacobian=jacobian, line_search=line_search,
                       search=Armijo(armijo, shrink, min_step) if line_search else None, params=params)
-    stop = StopRule(tol, max_iter, stall_tol, patience, window, progress_tol)
+    stop = stop_rule(tol, max_iter, stall_tol, patience, window, progress_tol)
     reason, message, it, trace = iterate(problem, mover, stop, record_poses, bool(line_search))
     best = Pose(sk, problem.kinematics.full_theta(trace.best_q))
     return IKResult(best, reason == "converged", reason, it, float(trace.best_err), trace.history(), problem.target,

@@ -98,6 +98,7 @@ class JacobianStep:
         self.lo: list[float] = problem.chain.lower.tolist() if problem.limits else []  # empty: no limits
         self.hi: list[float] = problem.chain.upper.tolist() if problem.limits else []
         self.target = problem.target.reshape(-1).tolist() if search is not None else []  # for the line search
+        self.plain = clamp_angle is None and search is None and not problem.limits  # s = step, no clip
 
     def __call__(self, q: list[float], e: list[float], err: float, J: Rows | None) -> tuple[list[float], float, float]:
         if self.jacobian is not None:
@@ -105,30 +106,39 @@ class JacobianStep:
             J = np.asarray(self.jacobian(p.skeleton, p.kinematics.full_theta(q), p.chain), dtype=float).tolist()
         assert J is not None
         ce = self.clamp_error
-        dq = self.delta(J, e if ce is None or err <= ce else [v * (ce / err) for v in e], q)
+        e_rule = e if ce is None or err <= ce else [v * (ce / err) for v in e]
+        dq = None
+        if self.damping is not None:  # Jᵀ (J Jᵀ + d I)⁻¹ e on floats; None when not positive definite
+            dq = damped_step3(J, e_rule, float(self.damping(e_rule[0] * e_rule[0] + e_rule[1] * e_rule[1]
+                                                            + e_rule[2] * e_rule[2], **self.params)))
+        if dq is None:
+            dq = self.delta(J, e_rule, q)
+        elif not math.isfinite(math.hypot(*dq)):
+            raise Halt("numerical", "the solver returned NaN or inf")
+        if self.plain:  # θ ← θ + step · Δθ
+            s = self.step
+            q_new = [a + b for a, b in zip(q, dq, strict=True)] if s == 1.0 else [a + s * b for a, b in
+                                                                                  zip(q, dq, strict=True)]
+            return q_new, abs(s) * math.hypot(*dq), s
+        return self.sized(q, e, err, J, dq)
+
+    def sized(self, q: list[float], e: list[float], err: float, J: Rows, dq: list[float]
+              ) -> tuple[list[float], float, float]:
+        """``θ ← clip(θ + s Δθ)`` with ``s`` clamped by ``clamp_angle`` and/or found by the line search."""
         s = self.step
         if self.clamp_angle is not None and s * max(map(abs, dq)) > self.clamp_angle:
             s *= self.clamp_angle / (s * max(map(abs, dq)))
         if self.search is not None:
             s = self.backtrack(q, e, err, J, dq, s)
-        if s == 1.0:
-            q_new = [a + b for a, b in zip(q, dq, strict=True)]
-        else:
-            q_new = [a + s * b for a, b in zip(q, dq, strict=True)]
+        q_new = [a + s * b for a, b in zip(q, dq, strict=True)]
         if self.lo:
             q_new = _clip(q_new, self.lo, self.hi)
             return q_new, math.dist(q_new, q), s
         return q_new, abs(s) * math.hypot(*dq), s
 
     def delta(self, J: Rows, e: list[float], q: list[float]) -> list[float]:
-        """``Δθ = rule(J, e, **params)`` as floats (``phi = secondary(q)`` given to the rule too)."""
-        if self.damping is not None:
-            d = float(self.damping(e[0] * e[0] + e[1] * e[1] + e[2] * e[2], **self.params))
-            dq = damped_step3(J, e, d)
-            if dq is not None and math.isfinite(math.hypot(*dq)):
-                return dq
-            if dq is not None:
-                raise Halt("numerical", "the solver returned NaN or inf")
+        """``Δθ = rule(J, e, **params)`` by the rule itself, on NumPy arrays, as floats (``phi =
+        secondary(q)`` given to the rule too)."""
         kw = self.params if self.secondary is None else {**self.params, "phi": np.asarray(self.secondary(np.array(q)),
                                                                                            dtype=float)}
         try:

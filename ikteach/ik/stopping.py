@@ -5,13 +5,14 @@ the distance a target lies beyond the chain's reach (``p_0`` its first pivot; ``
 root may translate), and a target *beyond reach* when ``gap > 10⁻⁹ · reach``:
 
 ====================  ==========================================================================
-before a step         ``converged`` if ``|e_k| < tol``; else, at ``k = max_iter``, ``max_iter``
-                      (``unreachable`` for a target beyond reach)
-after a step          ``numerical`` if ``|e_k|`` is not finite; nothing more if ``|e_k| < tol``
-                      (converged at the next check); else ``unreachable`` for a target beyond reach
-                      that is *slow* or within ``tol`` of the bound (``|e_k| − gap < tol``);
-                      ``limits`` if *slow* with a DOF at its joint limit; and when the pose is
-                      *still* or ``patience`` iterations brought no new best, the *stuck* reason
+at the start          ``converged`` if ``|e_0| < tol``; else, if ``max_iter = 0``, the time-out
+after step ``k``      ``numerical`` if ``|e_k|`` is not finite; ``converged`` if ``|e_k| < tol``;
+                      else ``unreachable`` for a target beyond reach that is *slow* or within
+                      ``tol`` of the bound (``|e_k| − gap < tol``); ``limits`` if *slow* with a
+                      DOF at its joint limit; when the pose is *still* or ``patience`` iterations
+                      brought no new best, the *stuck* reason; else at ``k = max_iter`` the
+                      time-out
+time-out              ``max_iter`` (``unreachable`` for a target beyond reach)
 stuck                 ``unreachable`` (beyond reach), ``limits`` (a DOF at its limit), ``diverged``
                       (``|e_k| > |e_0|``), else ``stalled``
 ====================  ==========================================================================
@@ -23,12 +24,14 @@ stuck                 ``unreachable`` (beyond reach), ``limits`` (a DOF at its l
 
 ``singular`` and ``numerical`` also come from the step itself (the rule's formula does not exist,
 or its ``Δθ`` is not finite). :class:`StopRule` evaluates these tests for one solve on Python
-floats (:meth:`StopRule.after_step`) and for many targets at once on arrays
-(:meth:`StopRule.after_step_many`); the tests pin the two to each other.
+floats (:meth:`StopRule.at_start`, :meth:`StopRule.after_step`) and for many targets at once on
+arrays (:meth:`StopRule.at_start_many`, :meth:`StopRule.after_step_many`); the tests pin the two
+to each other.
 """
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -137,17 +140,17 @@ class StopRule:
                "progress_tol must be a number >= 0", self.progress_tol)
 
     # -- one solve, Python floats ------------------------------------------------------------------
-    def before_step(self, err: float, it: int, beyond: bool) -> Reason | None:
-        """``converged``, ``max_iter``/``unreachable`` at the iteration limit, or ``None`` (step on)."""
+    def at_start(self, err: float, beyond: bool) -> Reason | None:
+        """Before the first step: ``converged``, the time-out when ``max_iter = 0``, or ``None``."""
         if err < self.tol:
             return "converged"
-        if it >= self.max_iter:
+        if self.max_iter <= 0:
             return "unreachable" if beyond else "max_iter"
         return None
 
-    def after_step(self, err: float, err_ago: float, gap: float, beyond: bool, since_best: int, moved: float,
-                   q: Sequence[float], bounds: Bounds | None, err0: float) -> Reason | None:
-        """The reason to stop after a step, or ``None``.
+    def after_step(self, err: float, it: int, err_ago: float, gap: float, beyond: bool, since_best: int,
+                   moved: float, q: Sequence[float], bounds: Bounds | None, err0: float) -> Reason | None:
+        """The reason to stop after step ``it`` (counting from 1), or ``None``.
 
         ``err_ago`` is ``|e_{k−window}|`` (``inf`` while ``k < window``), ``since_best`` the
         iterations since the last new best, ``moved`` ``|Δθ|`` of this step, ``q`` the pose and
@@ -157,7 +160,7 @@ class StopRule:
         if not math.isfinite(err):
             return "numerical"
         if err < self.tol:
-            return None
+            return "converged"
         slow = err_ago - err <= self.progress_tol * err
         if beyond and (err - gap < self.tol or slow):
             return "unreachable"
@@ -166,26 +169,31 @@ class StopRule:
         still = moved <= self.stall_tol * STILL_CAP and moved <= self.stall_tol * (1.0 + math.hypot(*q))
         if still or (self.patience is not None and since_best >= self.patience):
             return stuck(beyond, bounds is not None and at_limit(q, *bounds), err, err0)
+        if it >= self.max_iter:
+            return "unreachable" if beyond else "max_iter"
         return None
 
     # -- many targets, arrays ----------------------------------------------------------------------
-    def before_step_many(self, err: Array, it: int, beyond: Bools) -> Reasons:
-        """:meth:`before_step` per target (:data:`GO_ON` where it steps on)."""
+    def at_start_many(self, err: Array, beyond: Bools) -> Reasons:
+        """:meth:`at_start` per target (:data:`GO_ON` where it steps on)."""
         out = np.full(err.shape, GO_ON, dtype="<U11")
-        if it >= self.max_iter:
+        if self.max_iter <= 0:
             out[:] = np.where(beyond, "unreachable", "max_iter")
         out[err < self.tol] = "converged"
         return out
 
-    def after_step_many(self, err: Array, err_ago: Array, gap: Array, beyond: Bools, since_best: NDArray[np.int64],
-                        moved: Array, q_norm: Array, held: Bools, err0: Array) -> Reasons:
+    def after_step_many(self, err: Array, it: int, err_ago: Array, gap: Array, beyond: Bools,
+                        since_best: NDArray[np.int64], moved: Array, q_norm: Array, held: Bools,
+                        err0: Array) -> Reasons:
         """:meth:`after_step` per target (``q_norm = |θ|``, ``held`` the at-limit flags, all
         ``False`` without limits); :data:`GO_ON` where the target iterates on."""
         with np.errstate(invalid="ignore"):  # a NaN/inf error is 'numerical' whatever the other tests say
             finite = np.isfinite(err)
-            live = finite & ~(err < self.tol)
+            conv = finite & (err < self.tol)
+            live = finite & ~conv
             slow = err_ago - err <= self.progress_tol * err
             out = np.where(finite, GO_ON, "numerical").astype("<U11")
+            out[conv] = "converged"
             far = live & beyond & ((err - gap < self.tol) | slow)
             out[far] = "unreachable"
             live &= ~far
@@ -196,4 +204,23 @@ class StopRule:
             tired = still | (since_best >= self.patience if self.patience is not None else False)
             end = live & tired
             out[end] = stuck_many(beyond, held, err, err0)[end]
+            live &= ~end
+            if it >= self.max_iter:
+                out[live] = np.where(beyond, "unreachable", "max_iter")[live]
         return out
+
+
+@functools.lru_cache(maxsize=64)
+def _cached(tol: float, max_iter: int, stall_tol: float, patience: int | None, window: int,
+            progress_tol: float) -> StopRule:
+    return StopRule(tol, max_iter, stall_tol, patience, window, progress_tol)
+
+
+def stop_rule(tol: float = 1e-3, max_iter: int = 200, stall_tol: float = 1e-12, patience: int | None = 20,
+              window: int = 10, progress_tol: float = 1e-4) -> StopRule:
+    """``StopRule(...)``, checked once per distinct setting (a solve is often run again and again
+    with the same ones; the record is frozen, so sharing it is safe)."""
+    try:
+        return _cached(tol, max_iter, stall_tol, patience, window, progress_tol)
+    except TypeError:  # an unhashable setting: StopRule says what is wrong with it
+        return StopRule(tol, max_iter, stall_tol, patience, window, progress_tol)

@@ -39,10 +39,13 @@ class Trace:
     """The mutable record a solve writes as it goes (:meth:`history` freezes it).
 
     ``full_theta`` turns the chain DOF ``q`` into a full pose (for ``poses``); ``n_eff`` is the
-    number of effectors (``x`` comes as ``3 · n_eff`` floats)."""
+    number of effectors (``x`` comes as ``3 · n_eff`` floats); ``error_ago`` is ``|e_{k−window}|``
+    for the last iteration ``k`` (``inf`` while ``k < window``), for the *slow* stop test."""
 
     def __init__(self, q0: list[float], err0: float, x0: list[float], *, n_eff: int,
-                 full_theta: Callable[[list[float]], Array] | None, steps: bool) -> None:
+                 full_theta: Callable[[list[float]], Array] | None, steps: bool, window: int = 10) -> None:
+        self.window = window
+        self.error_ago = math.inf  # |e_{k−window}| for the last iteration k (inf while k < window)
         self.errors = [err0]
         self.moved: list[float] = []
         self.steps: list[float] | None = [] if steps else None
@@ -61,18 +64,20 @@ class Trace:
         if not math.isfinite(err):
             return
         self.errors.append(err)
-        if self.poses is not None and self.effectors is not None and self.full_theta is not None:
-            self.poses.append(self.full_theta(q))
-            self.effectors.append(np.reshape(x, (self.n_eff, 3)))
+        k = len(self.errors) - 1
+        if k >= self.window:
+            self.error_ago = self.errors[k - self.window]
+        if self.poses is not None:
+            self._record_pose(q, x)
         if improves(err, self.best_err):
             self.best_q, self.best_err, self.since_best = q, err, 0
         else:
             self.since_best += 1
 
-    def error_ago(self, window: int) -> float:
-        """``|e_{k−window}|`` for the last iteration ``k`` (``inf`` while ``k < window``)."""
-        k = len(self.errors) - 1
-        return self.errors[k - window] if k >= window else math.inf
+    def _record_pose(self, q: list[float], x: list[float]) -> None:
+        assert self.effectors is not None and self.full_theta is not None and self.poses is not None
+        self.poses.append(self.full_theta(q))
+        self.effectors.append(np.reshape(x, (self.n_eff, 3)))
 
     def converged_at(self, q: list[float], err: float) -> None:
         """A converged solve returns its last pose (within ``tol``), not the best one seen."""
