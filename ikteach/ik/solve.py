@@ -30,7 +30,7 @@ from .linesearch import Armijo
 from .problem import IKProblem, ik_problem
 from .result import IKResult
 from .step import Halt, JacobianFn, Step, make_step
-from .stopping import REASONS, Reason, StopRule, at_limit, stop_rule, stuck
+from .stopping import REASONS, Reason, StopRule, held, stop_rule, stuck
 from .trace import Trace
 
 Array = NDArray[np.float64]
@@ -56,7 +56,7 @@ def iterate(problem: IKProblem, step: Step, stop: StopRule, record_poses: bool =
         except Halt as halt:
             if halt.reason is not None:
                 return halt.reason, halt.message, it, trace
-            why = stuck(beyond, bounds is not None and at_limit(q, *bounds), err, err0)
+            why = stuck(beyond, held(q, bounds), err, err0)
             return why, halt.message if why == "stalled" else "", it, trace
         it += 1
         x, J = kin.point_rows(q, jac=step.needs_jacobian)

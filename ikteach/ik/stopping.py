@@ -76,6 +76,11 @@ def at_limit(q: Sequence[float], lower: Sequence[float], upper: Sequence[float])
     return any(v <= a + LIMIT_EPS or v >= b - LIMIT_EPS for v, a, b in zip(q, lower, upper, strict=True))
 
 
+def held(q: Sequence[float], bounds: Bounds | None) -> bool:
+    """Whether joint limits ``bounds = (lower, upper)`` are set and hold a DOF of ``q`` (:func:`at_limit`)."""
+    return bounds is not None and at_limit(q, *bounds)
+
+
 def at_limit_many(Q: Array, lower: Array, upper: Array) -> Bools:
     """:func:`at_limit` for each row of ``Q`` ``(N, n_dof)``."""
     return np.asarray(((Q <= lower + LIMIT_EPS) | (Q >= upper - LIMIT_EPS)).any(axis=1))
@@ -164,11 +169,11 @@ class StopRule:
         slow = err_ago - err <= self.progress_tol * err
         if beyond and (err - gap < self.tol or slow):
             return "unreachable"
-        if slow and bounds is not None and at_limit(q, *bounds):
+        if slow and held(q, bounds):
             return "limits"
         still = moved <= self.stall_tol * STILL_CAP and moved <= self.stall_tol * (1.0 + math.hypot(*q))
         if still or (self.patience is not None and since_best >= self.patience):
-            return stuck(beyond, bounds is not None and at_limit(q, *bounds), err, err0)
+            return stuck(beyond, held(q, bounds), err, err0)
         if it >= self.max_iter:
             return "unreachable" if beyond else "max_iter"
         return None
