@@ -1,121 +1,70 @@
-"""``ReachPanel``: drag a target, watch the skeleton reach for it (ipywidgets + matplotlib).
+"""``ReachPanel``: drag a target, watch the skeleton reach for it.
 
-Every change (a target slider, the start/end bone, the method, ``step``, ``λ``, ``tol``,
-``max_iter``) solves IK **from the current pose** (warm start) with :func:`ikteach.solve`, moves the
-drawn skeleton (:class:`~ikteach.draw.SkeletonArtist`, lean 3D axes), redraws the error curve
-``|e_k|`` of that solve and writes a readout (iterations, final error, the result's reason).
+The panel's numbers live in a widget-free :class:`~ikteach.viz.reach_state.ReachState` (target,
+settings, the last :class:`ikteach.IKResult`); this module adds the controls (ipywidgets) and one of
+two views:
 
-Two display paths:
+* ``view="browser"`` (the default): :class:`~ikteach.viz.skeleton_view.SkeletonView`, drawn by the
+  browser with three.js. The kernel sends bone end points, never images; orbit, zoom and pan stay
+  in the browser; the red target ball can be dragged in 3D. Target moves (sliders, the ball) are
+  coalesced in the page: at most one solve request is in flight, newer targets replace the pending
+  one, and the kernel drops a request older than the last it answered. Without a kernel (a static
+  HTML page) the view snaps to solves precomputed on a grid (:meth:`ReachState.precompute`).
+* ``view="matplotlib"``: the :class:`~ikteach.viz.reach_mpl.MatplotlibView` fallback (an ipympl
+  canvas or PNG images), also the way to make figures, GIF and MP4 of the same state. It is chosen
+  when ``live`` is given or the ipympl backend is active (``%matplotlib widget``).
 
-* **ipympl** (``%matplotlib widget``): the figures are live canvases, sliders send every movement
-  (``continuous_update=True``) and ``draw_idle`` coalesces the redraws into frames;
-* **anything else** (the inline backend, Voilà, a script): the figures are rendered to PNG
-  images in ``ipywidgets.Image`` and sliders update on release (``continuous_update=False``).
-
-Headless use is the same object: setting a control's ``value`` in Python runs the same callback,
-``panel.set_target(x, y, z)`` solves to a point, ``panel.result`` is the last ``IKResult``.
-A bad value (NaN, out of range) shows a message and keeps the last good pose on screen.
+Target moves solve from the pose shown (warm start). A change of method, ``step``, ``λ``, ``tol``,
+``max_iter`` or the joint-limits toggle solves again — by default from the **start pose** (compare
+mode: the readout and error curve show the new method's own run), or from the pose shown when
+*warm start* is ticked (the matplotlib view's default, as before). Headless use is the same
+object: setting a control's ``value`` in Python runs the same callback; ``set_target``, ``solve``,
+``iterate``, ``reset``, ``play`` are the buttons. A bad value shows a message and keeps the pose.
 """
 
 from __future__ import annotations
 
 import html
-import io
-import math
-import time
 from collections.abc import Iterator
 from contextlib import contextmanager
-from typing import Any
+from typing import Any, Literal
 
 import ipywidgets as W
-import matplotlib
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..errors import IKTeachError
+from ..ik.solve import IKResult
 from ..kinematics.chain import Chain, default_chain_bones
-from ..kinematics.fk import forward_kinematics
+from ..kinematics.jacobian import jacobian
 from ..model.skeleton import Pose, Skeleton
-from .draw import SkeletonArtist, length_unit, new_figure
+from .draw import SkeletonArtist, length_unit
+from .error_curve import error_curve_svg
+from .reach_controls import MESSAGE_CLASS, READOUT_CLASS
+from .reach_mpl import MatplotlibView, is_ipympl
+from .reach_state import PARAM_KEYS, ParamKey, ReachState, fmt_number
 
-__all__ = ["ReachPanel", "default_chain_bones", "error_curve_svg", "fmt_number"]
+__all__ = ["MESSAGE_CLASS", "READOUT_CLASS", "ReachPanel", "default_chain_bones", "error_curve_svg", "fmt_number"]
 
-READOUT_CLASS = "ikteach-readout"
-MESSAGE_CLASS = "ikteach-message"
-
-
-def fmt_number(v: float) -> str:
-    """Plain ASCII number for readouts: ``0.000812``, ``1.5e-07``, ``12`` (no U+2212, no HTML)."""
-    if not math.isfinite(v):
-        return str(v)
-    if v == int(v) and abs(v) < 1e15:
-        return str(int(v))
-    return f"{v:.4g}"
+ViewName = Literal["browser", "matplotlib"]
 
 
-def error_curve_svg(errors: ArrayLike, tol: float | None = None, unit: str = "m", *, marker: int | None = None,
-                    width: int = 330, height: int = 200, title: str = "error of the last solve") -> str:
-    """``|e_k|`` against iteration ``k`` on a log axis, as a small self-contained SVG (plain ASCII labels).
+def _choose_view(view: ViewName | None, live: bool | None) -> ViewName:
+    if view is None:
+        return "matplotlib" if live is not None or is_ipympl() else "browser"
+    if view not in ("browser", "matplotlib"):
+        from ..errors import ParameterError
 
-    ``marker``: the iteration to mark (default the last). Decade ticks are labelled ``1e-3``.
-    """
-    e = np.maximum(np.asarray(errors, dtype=float).reshape(-1), 1e-16)
-    e = e[np.isfinite(e)] if len(e) else e
-    L, R, T, B = 52, 10, 22, 34
-    pw, ph = width - L - R, height - T - B
-    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" '
-           f'viewBox="0 0 {width} {height}" font-family="sans-serif" font-size="10">',
-           f'<text x="{L + pw / 2:.1f}" y="14" text-anchor="middle" font-size="11">{html.escape(title)}</text>',
-           f'<rect x="{L}" y="{T}" width="{pw}" height="{ph}" fill="white" stroke="#444" stroke-width="0.8"/>']
-    ylab = html.escape(f"error |t - x| ({unit})")
-    out.append(f'<text transform="translate(12,{T + ph / 2:.1f}) rotate(-90)" text-anchor="middle">{ylab}</text>')
-    out.append(f'<text x="{L + pw / 2:.1f}" y="{height - 4}" text-anchor="middle">iteration k</text>')
-    if len(e) == 0:
-        out.append(f'<text x="{L + pw / 2:.1f}" y="{T + ph / 2:.1f}" text-anchor="middle" fill="#777">'
-                   "no solve yet</text></svg>")
-        return "".join(out)
-    vals = np.append(e, tol) if tol else e
-    d0 = int(np.floor(np.log10(vals.min()))) - (1 if tol else 0)
-    d1 = max(int(np.ceil(np.log10(vals.max()))), d0 + 1)
-    n = max(len(e) - 1, 1)
-
-    def px(k: float) -> float:
-        return L + pw * k / n
-
-    def py(v: float) -> float:
-        return T + ph * (d1 - np.log10(v)) / (d1 - d0)
-
-    stride = max(1, int(np.ceil((d1 - d0) / 5)))
-    for d in range(d0, d1 + 1, stride):
-        y = py(10.0**d)
-        out.append(f'<line x1="{L}" x2="{L + pw}" y1="{y:.1f}" y2="{y:.1f}" stroke="#e3e3e3"/>')
-        out.append(f'<text x="{L - 4}" y="{y + 3:.1f}" text-anchor="end">1e{d}</text>')
-    xt = np.unique(np.round(np.linspace(0, n, min(n, 5) + 1)).astype(int))
-    for k in xt:
-        out.append(f'<text x="{px(k):.1f}" y="{T + ph + 13}" text-anchor="middle">{k}</text>')
-    if tol:
-        y = py(tol)
-        out.append(f'<line x1="{L}" x2="{L + pw}" y1="{y:.1f}" y2="{y:.1f}" stroke="#666" stroke-dasharray="3,3"/>')
-        out.append(f'<text x="{L + pw - 3}" y="{y - 3:.1f}" text-anchor="end" fill="#666">tol</text>')
-    if len(e) > 1:
-        pts = " ".join(f"{px(k):.1f},{py(v):.1f}" for k, v in enumerate(e))
-    else:
-        pts = f"{px(0):.1f},{py(e[0]):.1f} {px(n):.1f},{py(e[0]):.1f}"
-    out.append(f'<polyline points="{pts}" fill="none" stroke="#1f77b4" stroke-width="1.6"/>')
-    km = len(e) - 1 if marker is None else int(min(max(marker, 0), len(e) - 1))
-    out.append(f'<circle cx="{px(km):.1f}" cy="{py(e[km]):.1f}" r="3.5" fill="#d62728"/>')
-    out.append(f'<text x="{L + 4}" y="{T + 12}" fill="#1f77b4">|e_k|</text>')
-    out.append("</svg>")
-    return "".join(out)
+        raise ParameterError(f"view must be 'browser' or 'matplotlib', got {view!r}")
+    return view
 
 
-def _is_ipympl() -> bool:
-    b = matplotlib.get_backend().lower()
-    return "ipympl" in b or b in ("widget", "module://ipympl.backend_nbagg")
+def _from_frontend(w: W.Widget, name: str = "value") -> bool:
+    """The change now being notified came from the page (ipywidgets holds ``_property_lock`` then)."""
+    return name in getattr(w, "_property_lock", {})
 
 
 class ReachPanel:
-    """The live reach widget (DESIGN.md §5): ``ReachPanel(sk, pose, start="lowerback", end="rfingers")``.
+    """The reach widget: ``ReachPanel(sk, pose, start="lowerback", end="rfingers")``.
 
     Parameters
     ----------
@@ -130,11 +79,19 @@ class ReachPanel:
     step, lam, tol, max_iter
         Initial solver settings (``θ ← θ + step·Δθ``; damping λ in length units; stop at
         ``|e| < tol`` length units; at most ``max_iter`` iterations per change).
+    view
+        ``"browser"`` (three.js in the page) or ``"matplotlib"``; default ``"browser"`` unless
+        ``live`` is given or the ipympl backend is active.
     live
-        ``True``: ipympl canvases and continuous slider updates; ``False``: PNG images, update on
-        release; ``None``: ``True`` exactly when the ipympl backend is active.
+        Matplotlib view only: ``True`` ipympl canvas and continuous slider updates, ``False`` PNG
+        images updated on release, ``None`` ``True`` exactly when the ipympl backend is active.
+    warm_start
+        Settings changes solve from the pose shown (``True``) or from the start pose (``False``,
+        compare mode). Default ``False`` in the browser view, ``True`` in the matplotlib view.
     figsize, dpi
-        Size of the skeleton view (the error curve is smaller).
+        Size of the matplotlib view; the browser view is ``figsize[0] · dpi`` pixels wide at most.
+    precompute
+        Browser view: grid points per axis of the solves a page without a kernel shows (``0``: none).
     solve_kw
         More keyword arguments for :func:`ikteach.solve` (``limits=True``, ``clamp_angle=…``).
     """
@@ -142,158 +99,167 @@ class ReachPanel:
     def __init__(self, sk: Skeleton, pose: Pose | ArrayLike | None = None, start: str | None = "lowerback",
                  end: str | None = "rfingers", method: str = "dls", *, target: ArrayLike | None = None,
                  step: float = 1.0, lam: float = 0.1, tol: float = 1e-3, max_iter: int = 100,
-                 live: bool | None = None, figsize: tuple[float, float] = (5.0, 4.6), dpi: float = 80,
-                 names: bool = False, **solve_kw: Any) -> None:
-        from ..ik.rules import METHODS
-
+                 view: ViewName | None = None, live: bool | None = None, warm_start: bool | None = None,
+                 figsize: tuple[float, float] = (5.0, 4.6), dpi: float = 80, names: bool = False,
+                 precompute: int = 9, **solve_kw: Any) -> None:
+        self.view_name = _choose_view(view, live)
+        browser = self.view_name == "browser"
+        self.state = ReachState.build(sk, pose, start, end, method, target=target, step=step, lam=lam, tol=tol,
+                                      max_iter=max_iter, warm_start=(not browser) if warm_start is None else warm_start,
+                                      solve_kw=solve_kw)
         self.sk = sk
-        th = np.zeros(sk.n_dof) if pose is None else (pose.theta if isinstance(pose, Pose) else
-                                                      np.asarray(pose, dtype=float))
-        self.pose0 = Pose(sk, np.array(th, dtype=float))
-        self.pose = self.pose0
-        self.result: Any = None
-        self.live = _is_ipympl() if live is None else bool(live)
-        self.solve_kw = solve_kw
         self.unit = length_unit(sk)
-        s, e = default_chain_bones(sk, start, end)
-        self.chain = Chain(sk, start=s, end=e)
-        fk0 = forward_kinematics(sk, self.pose0)
-        lo, hi = fk0.bounding_box()
-        self.size = float(np.max(hi - lo)) or 1.0
-        if target is None:
-            from ..course.setup import reachable_target
-
-            t0 = reachable_target(sk, self.pose0, s, e, spread=0.25)
-        else:
-            t0 = np.asarray(target, dtype=float).reshape(3)
+        self.live = browser or (is_ipympl() if live is None else bool(live))
         self._quiet = 0
-        self._messages: dict[str, str] = {}
-        self.n_solves = 0
-        self.last_solve_ms = float("nan")
+        self.readout_text = ""
+        self.errors: NDArray[np.float64] = np.zeros(0)
+        self._shown = np.array(self.state.pose.theta)
+        self._offscreen: MatplotlibView | None = None
+        self._make_controls()
+        self.mpl: MatplotlibView | None = None
+        if browser:
+            self._make_browser_view(int(figsize[0] * dpi), precompute)
+        else:
+            self.mpl = MatplotlibView(self.state, self.live, figsize, dpi, names)
+            assert self.mpl.widget is not None
+            self.view: W.DOMWidget = self.mpl.widget
+        self._wire()
+        self._write_readout(None)
+        self._show_errors(np.zeros(0))
+        self._show_pose()
+        self.widget = self._layout()
 
-        # -- target sliders: the skeleton's box, grown to hold the chain's reach and the target
-        pivot = fk0.start_of(self.chain.first_pivot)
-        blo = np.minimum.reduce([lo, pivot - self.chain.reach, t0])
-        bhi = np.maximum.reduce([hi, pivot + self.chain.reach, t0])
-        pad = 0.1 * self.size
-        blo, bhi = blo - pad, bhi + pad
-        sstep = float(10 ** np.floor(np.log10(self.size / 400)))
-        digits = max(0, int(-np.floor(np.log10(sstep))))
-        self.bounds = (blo, bhi)
-        cu = self.live
-        style = {"description_width": "70px"}
-        wide = W.Layout(width="360px")
-        self.x, self.y, self.z = (
-            W.FloatSlider(value=float(t0[k]), min=float(t0[k] - np.ceil((t0[k] - blo[k]) / sstep) * sstep),
-                          max=float(t0[k] + np.ceil((bhi[k] - t0[k]) / sstep) * sstep), step=sstep,
-                          description=f"target {'xyz'[k]}", continuous_update=cu, readout_format=f".{digits}f",
-                          style=style, layout=wide)
-            for k in range(3))
-        # -- chain and solver
-        self.start_w = W.Dropdown(options=list(sk.names), value=s, description="start bone", style=style,
-                                  layout=W.Layout(width="250px"))
-        self.end_w = W.Dropdown(options=list(sk.names), value=e, description="end bone", style=style,
-                                layout=W.Layout(width="250px"))
-        self.method_w = W.Dropdown(options=list(METHODS), value=method, description="method", style=style,
-                                   layout=W.Layout(width="250px"))
-        small = W.Layout(width="200px")
-        # 12 significant digits: 0.1 * R shows as 0.123, not 0.12300000000000001 (a change below 1e-12)
-        step, lam, tol = (float(f"{float(v):.12g}") for v in (step, lam, tol))
-        self.step_w = W.FloatText(value=step, description="step", style=style, layout=small,
-                                  tooltip="θ ← θ + step·Δθ (dimensionless)")
-        self.lam_w = W.FloatText(value=lam, description=f"λ ({self.unit})", style=style, layout=small,
-                                 tooltip="damping λ of dls / dls_svd / lm_chan")
-        self.tol_w = W.FloatText(value=float(tol), description=f"tol ({self.unit})", style=style, layout=small,
-                                 tooltip="stop when |e| < tol")
-        self.max_iter_w = W.IntText(value=int(max_iter), description="max iter", style=style, layout=small)
-        # -- buttons and playback
-        self.solve_button = W.Button(description="solve", icon="crosshairs", tooltip="solve from the current pose",
-                                     layout=W.Layout(width="95px"))
-        self.iterate_button = W.Button(description="1 iteration", tooltip="one iteration from the current pose",
-                                       layout=W.Layout(width="95px"))
-        self.reset_button = W.Button(description="reset", icon="undo", tooltip="back to the start pose",
-                                     layout=W.Layout(width="95px"))
-        self.play_button = W.Button(description="play", icon="play", tooltip="replay the last solve",
-                                    layout=W.Layout(width="95px"))
-        self.player = W.Play(value=0, min=0, max=0, interval=80, description="play")
-        self.frame_w = W.IntSlider(value=0, min=0, max=0, description="iteration", style=style,
-                                   continuous_update=True, layout=W.Layout(width="300px"))
-        W.jslink((self.player, "value"), (self.frame_w, "value"))
-        self.player.observe(self._on_player, names="value")
-        self.readout = W.HTML(value="", layout=W.Layout(min_height="2.6em"))
-        self.readout.add_class(READOUT_CLASS)
-        self.message = W.HTML(value="")
-        self.message.add_class(MESSAGE_CLASS)
+    # -- the state, under the names the panel always had ----------------------------------------
+    @property
+    def pose0(self) -> Pose:
+        return self.state.pose0
 
-        self._good: dict[str, Any] = {"step": float(step), "lam": float(lam), "tol": float(tol),
-                                      "max_iter": int(max_iter), "method": method,
-                                      "target": np.array(t0, dtype=float)}
-        self.controls: dict[str, Any] = {
+    @property
+    def pose(self) -> Pose:
+        return self.state.pose
+
+    @pose.setter
+    def pose(self, p: Pose) -> None:
+        self.state.pose = p
+
+    @property
+    def result(self) -> IKResult | None:
+        return self.state.result
+
+    @property
+    def chain(self) -> Chain:
+        return self.state.chain
+
+    @property
+    def n_solves(self) -> int:
+        return self.state.n_solves
+
+    @property
+    def last_solve_ms(self) -> float:
+        return self.state.last_solve_ms
+
+    @property
+    def size(self) -> float:
+        return self.state.size
+
+    @property
+    def bounds(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        return self.state.box
+
+    @property
+    def solve_kw(self) -> dict[str, Any]:
+        """Keyword arguments every solve passes to :func:`ikteach.solve` (``limits`` follows the toggle)."""
+        return {**self.state.solve_kw, "limits": self.state.settings.limits}
+
+    @property
+    def settings(self) -> dict[str, Any]:
+        """The settings the next solve uses (the last good value of each control): ``step``, ``lam``,
+        ``tol``, ``max_iter``, ``method``, ``warm_start``, ``limits`` and ``target``."""
+        s = self.state.settings
+        return {"step": s.step, "lam": s.lam, "tol": s.tol, "max_iter": s.max_iter, "method": s.method,
+                "warm_start": s.warm_start, "limits": s.limits, "target": np.array(self.state.target)}
+
+    @property
+    def target(self) -> NDArray[np.float64]:
+        """The target now used (skeleton units)."""
+        return np.array(self.state.target)
+
+    @property
+    def message_text(self) -> str:
+        """The messages now shown (plain text; empty when all values are good)."""
+        return self.state.message_text
+
+    @property
+    def artist(self) -> SkeletonArtist:
+        """The matplotlib artist showing the pose on screen (off-screen, drawn on demand, in the browser view)."""
+        if self.mpl is not None:
+            return self.mpl.artist
+        if self._offscreen is None:
+            self._offscreen = MatplotlibView(self.state, False, offscreen=True)
+        self._offscreen.show(self._shown, self.state.target, redraw=False)
+        self._offscreen.set_chain(self.state.chain)
+        return self._offscreen.artist
+
+    @property
+    def fig(self) -> Any:
+        """The matplotlib figure of the skeleton (the off-screen one in the browser view)."""
+        return self.mpl.fig if self.mpl is not None else (self.artist.ax.figure)
+
+    # -- construction ---------------------------------------------------------------------------
+    def _make_controls(self) -> None:
+        from .reach_controls import make_controls
+
+        c = make_controls(self.state, self.unit, continuous=self.live, browser=self.view_name == "browser")
+        self.x, self.y, self.z = c.x, c.y, c.z
+        self.start_w, self.end_w, self.method_w = c.start, c.end, c.method
+        self.step_w, self.lam_w, self.tol_w, self.max_iter_w = c.step, c.lam, c.tol, c.max_iter
+        self.warm_w, self.limits_w, self.jac_w, self.ell_w = c.warm, c.limits, c.jac, c.ell
+        self.solve_button, self.iterate_button, self.reset_button, self.play_button = c.buttons
+        self.player, self.frame_w = c.player, c.frame
+        self.readout, self.message, self.error_curve = c.readout, c.message, c.error_curve
+        self.controls: dict[str, W.ValueWidget] = {
             "x": self.x, "y": self.y, "z": self.z, "start": self.start_w, "end": self.end_w,
             "method": self.method_w, "step": self.step_w, "lam": self.lam_w, "tol": self.tol_w,
-            "max_iter": self.max_iter_w,
+            "max_iter": self.max_iter_w, "warm_start": self.warm_w, "limits": self.limits_w,
         }
-        # -- figures
-        self._make_figures(figsize, dpi, names)
-        # -- wiring
+        self._parts = c
+
+    def _make_browser_view(self, width: int, precompute: int) -> None:
+        from .skeleton_view import SkeletonView
+
+        v = SkeletonView(self.sk, self.state.chain, self.state.box, width=width, same_within=0.5 * self.x.step,
+                         sliders=[self.x, self.y, self.z])
+        W.jslink((self.frame_w, "value"), (v, "frame"))
+        v.on_msg(self._on_view_msg)
+        self._last_seq = 0
+        self.view = v
+        self.browser_view = v
+        if precompute:
+            self.grid = self.state.precompute(int(precompute))
+            v.set_grid(self.grid)
+
+    def _wire(self) -> None:
         for w in (self.x, self.y, self.z):
             w.observe(self._on_target, names="value")
         self.start_w.observe(self._on_chain, names="value")
         self.end_w.observe(self._on_chain, names="value")
-        for key in ("method", "step", "lam", "tol", "max_iter"):
+        for key in PARAM_KEYS:
             self.controls[key].observe(lambda ch, key=key: self._on_param(key, ch["new"]), names="value")
+        self.warm_w.observe(lambda ch: self.state.set_option(warm_start=ch["new"]), names="value")
+        self.limits_w.observe(self._on_limits, names="value")
+        self.jac_w.observe(lambda ch: self._show_pose(), names="value")
+        self.ell_w.observe(lambda ch: self._show_pose(), names="value")
         self.frame_w.observe(self._on_frame, names="value")
+        self.player.observe(self._on_player, names="value")
         self.solve_button.on_click(lambda _: self.solve())
         self.iterate_button.on_click(lambda _: self.iterate())
         self.reset_button.on_click(lambda _: self.reset())
         self.play_button.on_click(lambda _: self.play())
-        self._write_readout(None)
-        self._show_errors(np.zeros(0))
-        self._redraw()
-        self.widget = self._layout()
-
-    # -- figures --------------------------------------------------------------------------------
-    def _make_figures(self, figsize: tuple[float, float], dpi: float, names: bool) -> None:
-        if self.live:
-            import matplotlib.pyplot as plt
-
-            with plt.ioff():
-                fig = plt.figure(figsize=figsize, dpi=dpi)
-            c = fig.canvas
-            for attr, v in (("header_visible", False), ("footer_visible", False), ("toolbar_visible", False),
-                            ("resizable", False)):
-                if hasattr(c, attr):
-                    setattr(c, attr, v)
-        else:
-            fig = new_figure(figsize, dpi, pyplot=False)
-        ax = fig.add_subplot(projection="3d")
-        self.artist = SkeletonArtist(self.sk, self.pose, ax=ax, chain=self.chain, target=self._good["target"],
-                                     lean=True, names=names, bounds=self._view_box(self._good["target"]))
-        self.artist.show_error(True)
-        self.fig = fig
-        if self.live:
-            self.view: Any = fig.canvas
-        else:
-            self.view = W.Image(format="png", layout=W.Layout(width=f"{int(figsize[0] * dpi)}px"))
-        self.view.add_class("ikteach-skeleton")
-        # the error curve is a small SVG drawn here (a matplotlib 2D axes with log ticks costs
-        # 15-40 ms a redraw, more than the whole skeleton; this costs well under 1 ms)
-        self.error_curve = W.HTML(value="")
-        self.error_curve.add_class("ikteach-error-curve")
-        self.errors: NDArray[np.float64] = np.zeros(0)
 
     def _layout(self) -> W.Widget:
-        right = W.VBox([self.error_curve, self.readout, self.message], layout=W.Layout(width="340px"))
-        controls = W.HBox([
-            W.VBox([self.x, self.y, self.z]),
-            W.VBox([self.start_w, self.end_w, self.method_w]),
-            W.VBox([self.step_w, self.lam_w, self.tol_w, self.max_iter_w]),
-        ])
-        buttons = W.HBox([self.solve_button, self.iterate_button, self.reset_button, self.play_button,
-                          self.player, self.frame_w])
-        box = W.VBox([W.HBox([self.view, right]), controls, buttons])
-        box.add_class("ikteach-reach-panel")
-        return box
+        from .reach_controls import layout
+
+        return layout(self._parts, self.view)
 
     def _ipython_display_(self) -> None:
         from IPython.display import display
@@ -303,60 +269,46 @@ class ReachPanel:
     # -- drawing --------------------------------------------------------------------------------
     def _show_errors(self, errs: NDArray[np.float64], k: int | None = None) -> None:
         self.errors = np.asarray(errs, dtype=float)
-        self.error_curve.value = error_curve_svg(self.errors, self._good["tol"], self.unit, marker=k)
+        self.error_curve.value = error_curve_svg(self.errors, self.state.settings.tol, self.unit, marker=k)
 
-    def _view_box(self, t: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        lo, hi = forward_kinematics(self.sk, self.pose).bounding_box()
-        pad = 0.05 * self.size
-        return np.minimum(lo, t) - pad, np.maximum(hi, t) + pad
-
-    def _keep_in_view(self, t: NDArray[np.float64]) -> None:
-        """Re-aim the camera only when the target leaves the view (a still camera otherwise)."""
-        b = self.artist._bounds
-        if b is None or np.any(t < b[0]) or np.any(t > b[1]):
-            lo, hi = self._view_box(t)
-            if b is not None:
-                lo, hi = np.minimum(lo, b[0]), np.maximum(hi, b[1])
-            self.artist.frame((lo, hi))
-
-    def _redraw(self) -> None:
-        """Show the current state: ``draw_idle`` on a live canvas (coalesced), else a PNG image."""
-        if self.live:
-            self.fig.canvas.draw_idle()
+    def _show_pose(self, theta: ArrayLike | None = None, ack: int | None = None, new_gen: bool = False) -> None:
+        """Show ``theta`` (default the state's pose) with the target, in whichever view."""
+        self._shown = np.array(self.state.pose.theta if theta is None else theta, dtype=float)
+        if self.mpl is not None:
+            self.mpl.show(self._shown, self.state.target)
             return
-        buf = io.BytesIO()
-        self.fig.savefig(buf, format="png")
-        self.view.value = buf.getvalue()
+        v = self.browser_view
+        want_j = bool(self.jac_w.value or self.ell_w.value)
+        J = jacobian(self.sk, self._shown, self.state.chain) if want_j else None
+        with v.hold_sync():
+            v.show_jac, v.show_ell = bool(self.jac_w.value), bool(self.ell_w.value)
+            v.show(self._shown, self.state.target, ack=ack, J=J, new_gen=new_gen)
 
     def render(self) -> NDArray[np.uint8]:
-        """Draw the skeleton view with Agg now and return its pixels ``(h, w, 4)`` (for tests)."""
-        return self.artist.render()
+        """Draw the skeleton with Agg now and return its pixels ``(h, w, 4)`` (for tests and figures)."""
+        art = self.artist
+        return art.render()
 
     # -- messages -------------------------------------------------------------------------------
     def _set_message(self, key: str, text: str | None) -> None:
-        if text is None:
-            self._messages.pop(key, None)
-        else:
-            self._messages[key] = text
-        if self._messages:
-            items = "".join(f"<div>{html.escape(m)}</div>" for m in self._messages.values())
+        self.state.set_message(key, text)
+        self._show_messages()
+
+    def _show_messages(self) -> None:
+        msgs = self.state.messages
+        if msgs:
+            items = "".join(f"<div>{html.escape(m)}</div>" for m in msgs.values())
             self.message.value = f'<div style="color:#b00020">{items}</div>'
         else:
             self.message.value = ""
 
-    @property
-    def message_text(self) -> str:
-        """The messages now shown (plain text; empty when all values are good)."""
-        return " | ".join(self._messages.values())
-
-    def _write_readout(self, res: Any, note: str = "") -> None:
-        if res is None:
-            text = note or "move a target slider or press solve"
+    def _write_readout(self, res: IKResult | None, note: str = "") -> None:
+        parts = self.state.readout_parts() if res is not None else []
+        if not parts:
+            text = note or "move the target (sliders or the red ball) or press solve"
             self.readout_text = text
             self.readout.value = f'<span class="ikteach-readout-text">{html.escape(text)}</span>'
             return
-        parts = [("iterations", str(res.iterations)), ("error", fmt_number(res.error)),
-                 ("reason", res.reason), ("method", res.method), ("time", f"{self.last_solve_ms:.1f} ms")]
         self.readout_text = " | ".join(f"{k}: {v}" for k, v in parts) + (f" | {note}" if note else "")
         spans = " | ".join(f'{k}: <span class="ikteach-{k}">{html.escape(v)}</span>' for k, v in parts)
         self.readout.value = (f'<span class="ikteach-readout-text">{spans}'
@@ -370,96 +322,86 @@ class ReachPanel:
         finally:
             self._quiet -= 1
 
-    # -- validation -----------------------------------------------------------------------------
-    def _check(self, key: str, v: Any) -> Any:
-        """The value, or a ``ValueError`` with the message to show."""
-        names = {"step": "step", "lam": "damping λ", "tol": "tol", "max_iter": "max iter"}
-        if key == "method":
-            from ..ik.rules import METHODS
-
-            if v not in METHODS:
-                raise ValueError(f"unknown method {v!r}")
-            return v
-        try:
-            f = float(v)
-        except (TypeError, ValueError):
-            raise ValueError(f"{names[key]} must be a number, got {v!r}") from None
-        if not math.isfinite(f):
-            raise ValueError(f"{names[key]} must be a finite number, got {v!r}; keeping {self._good[key]}")
-        lim = {"step": (0.0, 10.0, False), "lam": (0.0, 10.0 * self.size, True),
-               "tol": (0.0, 0.5 * self.size, False), "max_iter": (1, 100000, True)}[key]
-        lo, hi, closed = lim
-        ok = (lo <= f if closed else lo < f) and f <= hi
-        if not ok:
-            lo_s = f"[{fmt_number(lo)}" if closed else f"({fmt_number(lo)}"
-            raise ValueError(f"{names[key]} = {fmt_number(f)} is out of range {lo_s}, {fmt_number(hi)}]; "
-                             f"keeping {fmt_number(self._good[key])}")
-        return int(f) if key == "max_iter" else f
-
-    def _check_target(self, t: ArrayLike) -> NDArray[np.float64]:
-        a = np.asarray(t, dtype=float).reshape(3)
-        if not np.all(np.isfinite(a)):
-            raise ValueError(f"the target must be finite numbers, got ({', '.join(fmt_number(v) for v in a)}); "
-                             "keeping the last good pose")
-        lo = np.array([self.x.min, self.y.min, self.z.min])
-        hi = np.array([self.x.max, self.y.max, self.z.max])
-        bad = (a < lo - 1e-12) | (a > hi + 1e-12)
-        if bad.any():
-            k = int(np.flatnonzero(bad)[0])
-            raise ValueError(f"target {'xyz'[k]} = {fmt_number(a[k])} is outside the slider range "
-                             f"[{fmt_number(lo[k])}, {fmt_number(hi[k])}] ({self.unit}); keeping the last good pose")
-        return a
-
     # -- callbacks ------------------------------------------------------------------------------
     def _on_target(self, change: Any) -> None:
-        if self._quiet:
-            return
-        try:
-            t = self._check_target([self.x.value, self.y.value, self.z.value])
-        except ValueError as exc:
-            self._set_message("target", str(exc))
-            return
-        self._set_message("target", None)
-        if np.allclose(t, self._good["target"], rtol=0, atol=1e-9 * self.size) and self.result is not None:
+        if self._quiet or (self.mpl is None and _from_frontend(change["owner"])):
+            return  # the browser view asks for this target itself (coalesced), see _on_view_msg
+        t = [self.x.value, self.y.value, self.z.value]
+        if self.state.same_target(t, self._half_step):
             return  # a browser snapping the value onto the slider grid
-        self._good["target"] = t
-        self._solve()
+        if self.state.set_target(t):
+            self._solve(new_gen=True)
+        self._show_messages()
 
-    def _on_param(self, key: str, value: Any) -> None:
+    def _on_view_msg(self, _w: Any, content: dict[str, Any], _buffers: Any) -> None:
+        """A solve request of the browser view: ``{"type": "target", "seq": n, "t": [x, y, z]}``."""
+        if not isinstance(content, dict) or content.get("type") != "target":
+            return
+        seq = int(content.get("seq", 0))
+        if seq <= self._last_seq:
+            return  # older than one already answered: drop it
+        self._last_seq = seq
+        t = content.get("t") or []
+        if self.browser_view.is_stale(content) or self.state.same_target(t, self._half_step) \
+                or not self.state.set_target(t):
+            self._show_messages()
+            self.browser_view.ack = seq
+            return
+        self._solve(ack=seq)
+
+    def _on_param(self, key: ParamKey, value: Any) -> None:
         if self._quiet:
             return
-        try:
-            v = self._check(key, value)
-        except ValueError as exc:
-            self._set_message(key, str(exc))
-            return
-        self._set_message(key, None)
-        self._good[key] = v
-        self._solve()
+        ok = self.state.set_param(key, value)
+        self._show_messages()
+        if ok:
+            self._solve(from_start=not self.state.settings.warm_start)
+
+    def _on_limits(self, change: Any) -> None:
+        self.state.set_option(limits=bool(change["new"]))
+        if not self._quiet:
+            self._solve(from_start=not self.state.settings.warm_start)
 
     def _on_chain(self, change: Any) -> None:
         if self._quiet:
             return
-        try:
-            ch = Chain(self.sk, start=self.start_w.value, end=self.end_w.value)
-        except (IKTeachError, ValueError) as exc:
-            self._set_message("chain", f"cannot use {self.start_w.value} → {self.end_w.value}: {exc}; "
-                                       f"keeping {self.chain.start} → {self.chain.end}")
-            return
-        self._set_message("chain", None)
-        self.chain = ch
-        self.artist.set_chain(ch)
-        self._solve()
+        if self.state.set_chain(self.start_w.value, self.end_w.value):
+            if self.mpl is not None:
+                self.mpl.set_chain(self.state.chain)
+            else:
+                self.browser_view.set_chain(self.state.chain)
+            self._solve()
+        self._show_messages()
 
     def _on_frame(self, change: Any) -> None:
         """Show iteration ``k`` of the last solve (the play button / scrubber; not a new solve)."""
-        if self._quiet or self.result is None or self.result.history.poses is None:
+        if self._quiet or self.state.result is None or self.state.result.history.poses is None:
             return
-        poses = self.result.history.poses
-        k = int(min(max(change["new"], 0), len(poses) - 1))
-        self.artist.update(poses[k])
-        self._show_errors(self.result.history.error, k)
-        self._redraw()
+        k = int(change["new"])
+        self._shown = self.state.frame_theta(k)
+        self._show_errors(self.state.result.history.error, k)
+        if self.mpl is not None:
+            self.mpl.show(self._shown, self.state.target)
+        elif not self.browser_view.frames:
+            self._send_frames()  # the page shows frame k from these, with no round trip per frame
+
+    def _send_frames(self) -> None:
+        res = self.state.result
+        if res is not None and res.history.poses is not None:
+            self.browser_view.show_clip(res.history.poses)
+
+    def _set_frames(self, n: int, k: int) -> None:
+        """Play widget and iteration slider to ``k`` of ``0 … n``, stopped, quietly; max and value in one
+        message each (a page clamping the value to an old max would write it back)."""
+        with self._hold():
+            for w in (self.player, self.frame_w):
+                with w.hold_sync():
+                    if isinstance(w, W.Play):
+                        w.playing = False
+                    if n >= w.max:
+                        w.max, w.value = n, k
+                    else:
+                        w.value, w.max = k, n
 
     def _on_player(self, change: Any) -> None:
         # jslink drives the slider in the browser; in plain Python keep them together too
@@ -467,70 +409,52 @@ class ReachPanel:
             self.frame_w.value = change["new"]
 
     # -- actions (also the public API) ----------------------------------------------------------
-    def _solve(self, max_iter: int | None = None) -> Any:
-        from ..ik.solve import solve
-
-        g = self._good
-        t0 = time.perf_counter()
-        try:
-            res = solve(self.sk, self.pose, g["target"], chain=self.chain, method=g["method"], step=g["step"],
-                        tol=g["tol"], max_iter=g["max_iter"] if max_iter is None else max_iter, lam=g["lam"],
-                        record_poses=True, **self.solve_kw)
-        except (IKTeachError, ValueError, np.linalg.LinAlgError) as exc:
-            self._set_message("solve", f"the solve failed: {exc}; keeping the last good pose")
+    def _solve(self, max_iter: int | None = None, *, from_start: bool = False, ack: int | None = None,
+               new_gen: bool = False) -> Any:
+        res = self.state.solve(max_iter, from_start=from_start)
+        self._show_messages()
+        if res is None:
+            if ack is not None and self.mpl is None:
+                self.browser_view.ack = ack
             return None
-        self.last_solve_ms = 1e3 * (time.perf_counter() - t0)
-        if not np.all(np.isfinite(res.pose.theta)):
-            self._set_message("solve", "the solve produced a non-finite pose; keeping the last good pose")
-            return None
-        self._set_message("solve", None)
-        self.result = res
-        self.pose = res.pose
-        self.n_solves += 1
-        self._keep_in_view(g["target"])
-        self.artist.update(res.pose, g["target"])
         self._show_errors(res.history.error)
         n = len(res.history.error) - 1
-        with self._hold():
-            self.player.playing = False
-            self.player.max = n
-            self.frame_w.max = n
-            self.player.value = n
-            self.frame_w.value = n
-        self._write_readout(res)
-        self._redraw()
+        self._set_frames(n, n)
+        note = "" if not from_start else "solved from the start pose (compare mode; tick warm start to continue)"
+        self._write_readout(res, note)
+        self._show_pose(ack=ack, new_gen=new_gen)
         return res
 
     def set_target(self, x: float, y: float, z: float) -> Any:
         """Move the target sliders to ``(x, y, z)`` and solve once (the sliders' own callback path).
 
         Returns the new ``IKResult``, or ``None`` when the point is not finite or outside the slider
-        ranges (then the panel shows a message and keeps the last good pose).
+        ranges (then the panel shows a message and keeps the last good pose). The solve uses the
+        exact point; in the browser view the sliders show it rounded to their step.
         """
-        try:
-            t = self._check_target([x, y, z])
-        except ValueError as exc:
-            self._set_message("target", str(exc))
+        if not self.state.set_target([x, y, z]):
+            self._show_messages()
             return None
-        self._set_message("target", None)
+        res = self._solve(new_gen=True)  # the view gets the pose first; then the sliders follow quietly
+        # browser view: values the page's sliders keep as they are (a slider snapping a value onto its
+        # grid writes it back, and ipywidgets then ignores the kernel's newer values until its echo)
+        t = self._on_grid(self.state.target) if self.mpl is None else list(self.state.target)
         with self._hold(), self.x.hold_trait_notifications(), self.y.hold_trait_notifications(), \
                 self.z.hold_trait_notifications():
             self.x.value, self.y.value, self.z.value = (float(v) for v in t)
-        self._good["target"] = t
-        return self._solve()
+        return res
 
     @property
-    def settings(self) -> dict[str, Any]:
-        """The settings the next solve uses (the last good value of each control): ``step``, ``lam``,
-        ``tol``, ``max_iter``, ``method`` and ``target``."""
-        out = dict(self._good)
-        out["target"] = np.array(self._good["target"])
+    def _half_step(self) -> float:
+        return 0.5 * float(self.x.step)
+
+    def _on_grid(self, t: NDArray[np.float64]) -> list[float]:
+        """``t`` rounded to the sliders' grids (what a browser's slider would snap it to)."""
+        out = []
+        for v, s in zip(t, (self.x, self.y, self.z), strict=True):
+            k = round((float(v) - s.min) / s.step)
+            out.append(float(min(max(s.min + k * s.step, s.min), s.max)))
         return out
-
-    @property
-    def target(self) -> NDArray[np.float64]:
-        """The target now used (skeleton units)."""
-        return np.array(self._good["target"])
 
     def solve(self) -> Any:
         """Solve from the current pose with the current settings (the *solve* button)."""
@@ -542,22 +466,20 @@ class ReachPanel:
 
     def reset(self) -> None:
         """Back to the start pose; forget the last solve (the *reset* button)."""
-        self.pose = self.pose0
-        self.result = None
-        self.artist.update(self.pose0, self._good["target"])
-        with self._hold():
-            self.player.playing = False
-            self.player.max = self.frame_w.max = 0
-            self.player.value = self.frame_w.value = 0
+        self.state.reset()
+        self._set_frames(0, 0)
         self._show_errors(np.zeros(0))
         self._write_readout(None, "reset to the start pose")
-        self._redraw()
+        self._show_pose()
 
     def play(self) -> bool:
-        """Replay the last solve iteration by iteration (the *play* button); ``False`` if none yet."""
-        if self.result is None:
+        """Replay the last solve iteration by iteration in the same view (the *play* button);
+        ``False`` if there is none yet."""
+        if self.state.result is None:
             self._write_readout(None, "nothing to play yet: solve first")
             return False
+        if self.mpl is None:
+            self._send_frames()
         with self._hold():
             self.player.value = 0
             self.frame_w.value = 0
@@ -565,6 +487,19 @@ class ReachPanel:
         self.player.playing = True
         return True
 
+    def show_clip(self, thetas: ArrayLike, targets: ArrayLike | None = None) -> None:
+        """Browser view: a clip of poses (``(frames, n_dof)``, e.g. a drag) that the *play* widget and
+        the *iteration* slider step through in the page — also in a static page, as numbers."""
+        if self.mpl is not None:
+            from ..errors import ParameterError
+
+            raise ParameterError("show_clip needs the browser view (view='browser')")
+        th = np.atleast_2d(np.asarray(thetas, dtype=float))
+        self._set_frames(len(th) - 1, 0)
+        self.browser_view.show_clip(th, targets)
+
     def __repr__(self) -> str:
-        return (f"ReachPanel({self.sk.name!r}, {self.chain.start} → {self.chain.end}, method {self._good['method']!r}, "
-                f"{'ipympl' if self.live else 'static images'})")
+        kind = "browser view" if self.mpl is None else ("ipympl" if self.live else "static images")
+        return (f"ReachPanel({self.sk.name!r}, {self.chain.start} → {self.chain.end}, "
+                f"method {self.state.settings.method!r}, {kind})")
+

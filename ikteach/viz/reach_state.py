@@ -1,0 +1,338 @@
+"""The reach panel's state without widgets: target, settings, the last solve, messages.
+
+Both views of :class:`ikteach.ReachPanel` (the browser view and the matplotlib fallback) keep their
+numbers here, so the two cannot drift: what to solve (chain, target, settings), from which pose
+(*warm start*: the pose shown; *compare*: the start pose), what the last solve returned, and what
+the readout says. Nothing in this module draws or imports ipywidgets.
+
+The solve of one change is :func:`ikteach.solve`,
+``θ_{k+1} = θ_k + step · Δθ_k`` until ``|e_k| < tol`` (length units) or ``max_iter`` iterations
+(S. R. Buss, *Introduction to Inverse Kinematics…*, 2004). :meth:`ReachState.precompute` solves a
+grid of targets over the chain's reachable ball ``|t − p| ≤ R`` at once with
+:func:`ikteach.solve_batch`, for pages without a kernel.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Literal
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ..errors import IKTeachError, ParameterError, TargetError
+from ..ik.batch import solve_batch
+from ..ik.rules import METHODS
+from ..ik.solve import IKResult, solve
+from ..kinematics.chain import Chain, default_chain_bones
+from ..kinematics.fk import forward_kinematics
+from ..model.skeleton import Pose, Skeleton
+
+__all__ = ["GridSolves", "ReachSettings", "ReachState", "fmt_number", "joint_points", "reachable_target"]
+
+Array = NDArray[np.float64]
+ParamKey = Literal["method", "step", "lam", "tol", "max_iter"]
+PARAM_KEYS: tuple[ParamKey, ...] = ("method", "step", "lam", "tol", "max_iter")
+PARAM_NAMES = {"method": "method", "step": "step", "lam": "damping λ", "tol": "tol", "max_iter": "max iter"}
+
+
+def fmt_number(v: float) -> str:
+    """Plain ASCII number for readouts: ``0.000812``, ``1.5e-07``, ``12`` (no U+2212, no HTML)."""
+    if not math.isfinite(v):
+        return str(v)
+    if v == int(v) and abs(v) < 1e15:
+        return str(int(v))
+    return f"{v:.4g}"
+
+
+def reachable_target(sk: Skeleton, pose: Pose, start: str, end: str, seed: int = 7,
+                     spread: float = 0.35) -> Array:
+    """A target the chain can surely reach: the end point after a seeded random change of the
+    chain's angles (``spread`` radians, kept inside the joint limits)."""
+    ch = Chain(sk, start=start, end=end)
+    rng = np.random.default_rng(seed)
+    th = np.array(pose.theta)
+    q = th[ch.dof] + rng.uniform(-spread, spread, ch.n_dof)
+    th[ch.dof] = np.clip(q, ch.lower, ch.upper)
+    return np.array(forward_kinematics(sk, th).end_of(end))
+
+
+def joint_points(sk: Skeleton, theta: ArrayLike) -> Array:
+    """The points a skeleton view draws, ``(frames, 1 + bones, 3)`` (or ``(1 + bones, 3)``): the
+    root's start, then every bone's end point. Bone ``i`` is the segment from point
+    ``parent(i) + 1`` (``0`` for the root) to point ``i + 1`` (see :func:`segment_starts`)."""
+    fk = forward_kinematics(sk, np.asarray(theta, dtype=float))
+    root = fk.start[..., :1, :]
+    return np.concatenate([root, fk.end], axis=-2)
+
+
+def segment_starts(sk: Skeleton) -> list[int]:
+    """Index of each bone's start in :func:`joint_points` (its parent's end; the root's start)."""
+    return [0 if p < 0 else int(p) + 1 for p in sk.parent]
+
+
+@dataclass(frozen=True)
+class ReachSettings:
+    """The solver settings of the next solve: method, ``step`` (dimensionless), ``lam`` and ``tol``
+    (length units), ``max_iter``; ``warm_start`` (solve from the pose shown, as a real-time loop
+    would) or not (compare mode: parameter changes solve from the start pose); ``limits``."""
+
+    method: str
+    step: float
+    lam: float
+    tol: float
+    max_iter: int
+    warm_start: bool = False
+    limits: bool = False
+
+
+@dataclass(frozen=True)
+class GridSolves:
+    """Solutions precomputed for a page without a kernel: ``targets`` ``(N, 3)`` on an ``n × n × n``
+    grid over the reachable ball, ``points`` ``(N, 1 + bones, 3)`` the solved poses as
+    :func:`joint_points`, ``iterations``, ``error`` and ``reason`` per target, the batch ``method``."""
+
+    n: int
+    targets: Array
+    points: Array
+    iterations: NDArray[np.int64]
+    error: Array
+    reason: tuple[str, ...]
+    method: str
+    seconds: float = 0.0
+
+    def nearest(self, t: ArrayLike) -> int:
+        """Index of the grid target nearest to ``t`` (what the static view snaps to)."""
+        d = np.linalg.norm(self.targets - np.asarray(t, dtype=float).reshape(1, 3), axis=1)
+        return int(np.argmin(d))
+
+
+@dataclass
+class ReachState:
+    """What a reach panel shows and solves, without any widget.
+
+    ``pose0`` the start pose (``reset`` returns to it), ``pose`` the pose shown, ``chain``,
+    ``target`` (length units), ``settings``, ``result`` (the last :class:`ikteach.IKResult` or
+    ``None``), ``messages`` (control → text of a rejected value), ``box`` the target's allowed box.
+    """
+
+    sk: Skeleton
+    pose0: Pose
+    chain: Chain
+    target: Array
+    settings: ReachSettings
+    box: tuple[Array, Array]
+    size: float
+    solve_kw: dict[str, object] = field(default_factory=dict)
+    pose: Pose = field(init=False)
+    result: IKResult | None = field(default=None, init=False)
+    messages: dict[str, str] = field(default_factory=dict, init=False)
+    n_solves: int = field(default=0, init=False)
+    last_solve_ms: float = field(default=float("nan"), init=False)
+
+    def __post_init__(self) -> None:
+        self.pose = self.pose0
+
+    # -- construction ---------------------------------------------------------------------------
+    @classmethod
+    def build(cls, sk: Skeleton, pose: Pose | ArrayLike | None = None, start: str | None = "lowerback",
+              end: str | None = "rfingers", method: str = "dls", *, target: ArrayLike | None = None,
+              step: float = 1.0, lam: float = 0.1, tol: float = 1e-3, max_iter: int = 100,
+              warm_start: bool = False, solve_kw: dict[str, object] | None = None) -> ReachState:
+        """A state on ``sk`` at ``pose``; ``start``/``end`` fall back to :func:`default_chain_bones`;
+        ``target`` defaults to a reachable point near the end bone. The target box holds the
+        skeleton, the chain's reach around its first pivot and the target, padded by 10 %."""
+        th = np.zeros(sk.n_dof) if pose is None else (pose.theta if isinstance(pose, Pose)
+                                                      else np.asarray(pose, dtype=float))
+        pose0 = Pose(sk, np.array(th, dtype=float))
+        s, e = default_chain_bones(sk, start, end)
+        chain = Chain(sk, start=s, end=e)
+        fk0 = forward_kinematics(sk, pose0)
+        lo, hi = fk0.bounding_box()
+        size = float(np.max(hi - lo)) or 1.0
+        t0 = (reachable_target(sk, pose0, s, e, spread=0.25) if target is None
+              else np.asarray(target, dtype=float).reshape(3))
+        pivot = fk0.start_of(chain.first_pivot)
+        pad = 0.1 * size
+        blo = np.minimum.reduce([lo, pivot - chain.reach, t0]) - pad
+        bhi = np.maximum.reduce([hi, pivot + chain.reach, t0]) + pad
+        kw = dict(solve_kw or {})
+        limits = bool(kw.pop("limits", False))
+        # 12 significant digits: 0.1 * R shows as 0.123, not 0.12300000000000001 (a change below 1e-12)
+        step, lam, tol = (float(f"{float(v):.12g}") for v in (step, lam, tol))
+        settings = ReachSettings(method, step, lam, tol, int(max_iter), warm_start, limits)
+        return cls(sk, pose0, chain, np.array(t0, dtype=float), settings, (blo, bhi), size, kw)
+
+    # -- validation -----------------------------------------------------------------------------
+    def check(self, key: ParamKey, v: object) -> str | float | int:
+        """``v`` as the setting ``key`` takes it, or a :class:`ParameterError` with the message to show."""
+        if key == "method":
+            if v not in METHODS:
+                raise ParameterError(f"unknown method {v!r}")
+            return str(v)
+        try:
+            f = float(v)  # type: ignore[arg-type]  # any object a text box may hold; TypeError caught
+        except (TypeError, ValueError):
+            raise ParameterError(f"{PARAM_NAMES[key]} must be a number, got {v!r}") from None
+        good = getattr(self.settings, key)
+        if not math.isfinite(f):
+            raise ParameterError(f"{PARAM_NAMES[key]} must be a finite number, got {v!r}; keeping {good}")
+        lo, hi, closed = {"step": (0.0, 10.0, False), "lam": (0.0, 10.0 * self.size, True),
+                          "tol": (0.0, 0.5 * self.size, False), "max_iter": (1.0, 100000.0, True)}[key]
+        if not ((lo <= f if closed else lo < f) and f <= hi):
+            lo_s = f"[{fmt_number(lo)}" if closed else f"({fmt_number(lo)}"
+            raise ParameterError(f"{PARAM_NAMES[key]} = {fmt_number(f)} is out of range {lo_s}, {fmt_number(hi)}]; "
+                                 f"keeping {fmt_number(good)}")
+        return int(f) if key == "max_iter" else f
+
+    def check_target(self, t: ArrayLike) -> Array:
+        """``t`` as a ``(3,)`` array inside :attr:`box`, or a :class:`TargetError` with the message."""
+        a = np.asarray(t, dtype=float).reshape(3)
+        if not np.all(np.isfinite(a)):
+            raise TargetError(f"the target must be finite numbers, got ({', '.join(fmt_number(v) for v in a)}); "
+                              "keeping the last good pose")
+        lo, hi = self.box
+        bad = (a < lo - 1e-12) | (a > hi + 1e-12)
+        if bad.any():
+            k = int(np.flatnonzero(bad)[0])
+            raise TargetError(f"target {'xyz'[k]} = {fmt_number(a[k])} is outside the slider range "
+                              f"[{fmt_number(lo[k])}, {fmt_number(hi[k])}]; keeping the last good pose")
+        return a
+
+    # -- changes --------------------------------------------------------------------------------
+    def set_message(self, key: str, text: str | None) -> None:
+        if text is None:
+            self.messages.pop(key, None)
+        else:
+            self.messages[key] = text
+
+    @property
+    def message_text(self) -> str:
+        """The messages now shown (plain text; empty when all values are good)."""
+        return " | ".join(self.messages.values())
+
+    def set_param(self, key: ParamKey, value: object) -> bool:
+        """Take a new setting; ``False`` (and a message) when the value is rejected."""
+        try:
+            v = self.check(key, value)
+        except ParameterError as exc:
+            self.set_message(key, str(exc))
+            return False
+        self.set_message(key, None)
+        self.settings = _replace(self.settings, key, v)
+        return True
+
+    def set_option(self, warm_start: bool | None = None, limits: bool | None = None) -> None:
+        s = self.settings
+        self.settings = ReachSettings(s.method, s.step, s.lam, s.tol, s.max_iter,
+                                      s.warm_start if warm_start is None else bool(warm_start),
+                                      s.limits if limits is None else bool(limits))
+
+    def set_target(self, t: ArrayLike) -> bool:
+        """Take a new target; ``False`` (and a message) when it is not finite or outside the box."""
+        try:
+            a = self.check_target(t)
+        except TargetError as exc:
+            self.set_message("target", str(exc))
+            return False
+        self.set_message("target", None)
+        self.target = a
+        return True
+
+    def same_target(self, t: ArrayLike, within: float = 0.0) -> bool:
+        """``t`` is the target already solved for: within ``within`` per axis (e.g. half a slider
+        step: what a slider cannot tell apart), and at least ``1e-9`` of the skeleton's size."""
+        atol = max(float(within), 1e-9 * self.size)
+        return self.result is not None and bool(
+            np.allclose(np.asarray(t, dtype=float), self.target, rtol=0, atol=atol))
+
+    def set_chain(self, start: str, end: str) -> bool:
+        try:
+            ch = Chain(self.sk, start=start, end=end)
+        except (IKTeachError, ValueError) as exc:
+            self.set_message("chain", f"cannot use {start} → {end}: {exc}; "
+                                      f"keeping {self.chain.start} → {self.chain.end}")
+            return False
+        self.set_message("chain", None)
+        self.chain = ch
+        return True
+
+    # -- solving --------------------------------------------------------------------------------
+    def solve(self, max_iter: int | None = None, *, from_start: bool = False) -> IKResult | None:
+        """Solve for :attr:`target` from the pose shown (or from :attr:`pose0` with ``from_start``).
+
+        Returns the result (also :attr:`result`), or ``None`` with a message when the solve fails
+        or gives a non-finite pose; the pose shown is kept then."""
+        g = self.settings
+        start = self.pose0 if from_start else self.pose
+        t0 = time.perf_counter()
+        try:
+            res = solve(self.sk, start, self.target, chain=self.chain, method=g.method, step=g.step, tol=g.tol,
+                        max_iter=g.max_iter if max_iter is None else max_iter, lam=g.lam,
+                        record_poses=True, limits=g.limits, **self.solve_kw)  # type: ignore[arg-type]
+        except (IKTeachError, ValueError, np.linalg.LinAlgError) as exc:
+            self.set_message("solve", f"the solve failed: {exc}; keeping the last good pose")
+            return None
+        self.last_solve_ms = 1e3 * (time.perf_counter() - t0)
+        if not np.all(np.isfinite(res.pose.theta)):
+            self.set_message("solve", "the solve produced a non-finite pose; keeping the last good pose")
+            return None
+        self.set_message("solve", None)
+        self.result = res
+        self.pose = res.pose
+        self.n_solves += 1
+        return res
+
+    def resolve_after_param(self) -> IKResult | None:
+        """The solve after a settings change: from the start pose (compare mode) unless warm start."""
+        return self.solve(from_start=not self.settings.warm_start)
+
+    def reset(self) -> None:
+        """Back to the start pose; forget the last solve."""
+        self.pose = self.pose0
+        self.result = None
+
+    def frame_theta(self, k: int) -> Array:
+        """Pose ``k`` of the last solve's history (clamped to its range); the pose shown if none."""
+        if self.result is None or self.result.history.poses is None:
+            return np.array(self.pose.theta)
+        poses = self.result.history.poses
+        return np.array(poses[int(min(max(k, 0), len(poses) - 1))])
+
+    def readout_parts(self) -> list[tuple[str, str]]:
+        """``(name, text)`` of the readout: iterations, error, reason, method, time (none before a solve)."""
+        res = self.result
+        if res is None:
+            return []
+        return [("iterations", str(res.iterations)), ("error", fmt_number(res.error)), ("reason", str(res.reason)),
+                ("method", res.method), ("time", f"{self.last_solve_ms:.1f} ms")]
+
+    # -- precomputed solves ---------------------------------------------------------------------
+    def precompute(self, n: int = 9, method: str = "lm", max_iter: int = 200) -> GridSolves:
+        """Solve an ``n × n × n`` grid of targets over the box, kept where ``|t − p| ≤ R`` (the chain's
+        reachable ball around its first pivot ``p``), from the start pose with :func:`ikteach.solve_batch`."""
+        if not 2 <= int(n) <= 25:
+            raise ParameterError(f"the grid needs 2 to 25 points per axis, got {n!r}")
+        lo, hi = self.box
+        pivot = forward_kinematics(self.sk, self.pose0).start_of(self.chain.first_pivot)
+        axes = [np.linspace(max(lo[k], pivot[k] - self.chain.reach), min(hi[k], pivot[k] + self.chain.reach), n)
+                for k in range(3)]
+        grid = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
+        T = grid[np.linalg.norm(grid - pivot, axis=1) <= self.chain.reach * (1 + 1e-9)]
+        g = self.settings
+        tol = min(g.tol, 1e-3 * self.size)
+        br = solve_batch(self.sk, self.pose0, T, chain=self.chain, method=method, tol=tol, max_iter=max_iter,
+                         limits=g.limits)
+        return GridSolves(int(n), T, joint_points(self.sk, br.full_theta()), br.iterations, br.error,
+                          tuple(str(r) for r in br.reason), method, br.seconds)
+
+
+def _replace(s: ReachSettings, key: ParamKey, v: str | float | int) -> ReachSettings:
+    if key == "method":
+        return dataclasses.replace(s, method=str(v))
+    if key == "max_iter":
+        return dataclasses.replace(s, max_iter=int(v))
+    return dataclasses.replace(s, **{key: float(v)})

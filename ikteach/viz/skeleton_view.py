@@ -1,0 +1,140 @@
+"""``SkeletonView``: a 3D skeleton drawn by the browser (three.js, WebGL), fed numbers by the kernel.
+
+An `anywidget <https://anywidget.dev>`_ whose JavaScript (``static/reach_view.bundle.js``, three.js
+vendored: no CDN) draws the bones as segments between joint points, the chain highlighted, the
+target (a red ball you can drag in the plane facing the camera), the end point, and on request the
+Jacobian columns ``∂e/∂θ_k`` (arrows at the end point, ``arrow_scale`` length units per unit of
+``J``) and the ellipsoid ``{J Jᵀ}^{1/2}`` (its axes are ``σ_i u_i`` from ``J = U Σ Vᵀ``; Buss 2004,
+§ 6; Yoshikawa's manipulability ellipsoid). Orbit, zoom and pan never reach the kernel.
+
+The kernel sends only numbers: ``points`` (the root's start and every bone's end, length units),
+``segs`` (each bone's start index), the target it solved (``solved_target``), its ``box``. The page sends a
+custom message ``{"type": "target", "seq": n, "t": [x, y, z]}`` for a solve, at most one at a
+time; the kernel answers by setting ``ack = n`` with the new ``points``. ``grid`` holds solves
+precomputed for pages without a kernel (float32 arrays as base64 text); ``frames`` a clip of
+poses (one solve's iterations, a drag) the ``frame`` index shows.
+"""
+
+from __future__ import annotations
+
+import base64
+import functools
+from importlib import resources
+from typing import Any
+
+import anywidget
+import ipywidgets as W
+import numpy as np
+import traitlets as t
+from numpy.typing import ArrayLike, NDArray
+
+from ..kinematics.chain import Chain
+from ..model.skeleton import Skeleton
+from .reach_state import GridSolves, joint_points, segment_starts
+
+__all__ = ["SkeletonView", "b64_f32", "view_asset"]
+
+VIEW_CLASS = "ikteach-skeleton"
+
+
+@functools.cache
+def view_asset(name: str) -> str:
+    """The text of a file in ``ikteach/viz/static`` (package data: works from an installed wheel)."""
+    return resources.files("ikteach.viz").joinpath("static", name).read_text(encoding="utf-8")
+
+
+def b64_f32(a: ArrayLike) -> str:
+    """``a`` as little-endian float32 bytes in base64 (how the view receives long arrays)."""
+    return base64.b64encode(np.ascontiguousarray(a, dtype="<f4").tobytes()).decode("ascii")
+
+
+class SkeletonView(anywidget.AnyWidget):  # type: ignore[misc]  # anywidget's base class is untyped
+    """The browser's skeleton view (see the module docstring for the traits)."""
+
+    _esm = t.Unicode(view_asset("reach_view.bundle.js")).tag(sync=True)
+    _css = t.Unicode(view_asset("reach_view.css")).tag(sync=True)
+
+    segs = t.List(t.Int()).tag(sync=True)
+    chain_bones = t.List(t.Int()).tag(sync=True)
+    end_bone = t.Int(0).tag(sync=True)
+    points = t.List(t.Float()).tag(sync=True)
+    # the target sliders: the page listens to them (a person's moves, not the kernel's values) and
+    # sets them while the ball is dragged; the kernel's own target is ``solved_target`` with ``gen``
+    sliders = t.List(t.Instance(W.Widget)).tag(sync=True, **W.widget_serialization)
+    solved_target = t.List(t.Float()).tag(sync=True)
+    same_within = t.Float(0.0).tag(sync=True)  # targets this close (per axis) count as solved
+    box = t.List(t.Float(), default_value=[-1.0, -1.0, -1.0, 1.0, 1.0, 1.0]).tag(sync=True)
+    ack = t.Int(0).tag(sync=True)
+    gen = t.Int(0).tag(sync=True)
+    jac = t.List(t.Float()).tag(sync=True)
+    ell = t.List(t.Float()).tag(sync=True)
+    show_jac = t.Bool(False).tag(sync=True)
+    show_ell = t.Bool(False).tag(sync=True)
+    arrow_scale = t.Float(0.25).tag(sync=True)
+    grid = t.Dict().tag(sync=True)
+    frames = t.Unicode("").tag(sync=True)
+    frame_targets = t.Unicode("").tag(sync=True)
+    frame = t.Int(-1).tag(sync=True, echo_update=False)
+    width = t.Int(480).tag(sync=True)
+    aspect = t.Float(0.85).tag(sync=True)
+
+    def __init__(self, sk: Skeleton, chain: Chain, box: tuple[NDArray[np.float64], NDArray[np.float64]],
+                 width: int = 480, **kw: Any) -> None:
+        super().__init__(segs=segment_starts(sk), box=[float(v) for v in (*box[0], *box[1])], width=int(width), **kw)
+        self.sk = sk
+        self.set_chain(chain)
+        self.add_class(VIEW_CLASS)
+
+    def is_stale(self, content: dict[str, Any]) -> bool:
+        """A page's request made before the kernel's latest own target change (``gen``)."""
+        try:
+            return int(content.get("gen", -1)) < self.gen
+        except (TypeError, ValueError):
+            return True
+
+    def set_chain(self, chain: Chain) -> None:
+        """Highlight ``chain``'s bones; its (first) end bone carries the end point."""
+        self.chain_bones = sorted(self.sk.index(b) for b in chain.bones)
+        self.end_bone = self.sk.index(chain.effectors[0])
+
+    def show(self, theta: ArrayLike, target: ArrayLike, *, ack: int | None = None,
+             J: NDArray[np.float64] | None = None, new_gen: bool = False) -> None:
+        """Draw pose ``theta``, solved for ``target``, in one message (and acknowledge request ``ack``);
+        ``J`` (``3 × n``) gives the Jacobian arrows and the ``J Jᵀ`` ellipsoid. ``new_gen``: the
+        target was set by code, not by the page; requests the page made before are stale."""
+        pts = joint_points(self.sk, theta).reshape(-1)
+        tgt = [float(v) for v in np.asarray(target, dtype=float).reshape(3)]
+        with self.hold_sync():
+            self.points = pts.tolist()
+            # (the sliders show the target: the kernel sets them, the page draws solved_target)
+            self.solved_target = tgt
+            self.frames = ""
+            self.frame_targets = ""
+            if J is not None:
+                self.jac = np.asarray(J[:3], dtype=float).T.reshape(-1).tolist()
+                self.ell = ellipsoid_axes(J[:3]).reshape(-1).tolist()
+            if ack is not None:
+                self.ack = int(ack)
+            if new_gen:
+                self.gen += 1
+
+    def show_clip(self, thetas: ArrayLike, targets: ArrayLike | None = None) -> None:
+        """A clip of poses (``(frames, n_dof)``) the ``frame`` index shows, with a target per frame."""
+        pts = joint_points(self.sk, np.atleast_2d(np.asarray(thetas, dtype=float)))
+        with self.hold_sync():
+            self.frames = b64_f32(pts)
+            self.frame_targets = "" if targets is None else b64_f32(np.asarray(targets, dtype=float).reshape(-1, 3))
+
+    def set_grid(self, g: GridSolves) -> None:
+        """Solves the page shows without a kernel (the nearest grid target's pose)."""
+        self.grid = {"n": g.n, "count": len(g.targets), "method": g.method, "targets": b64_f32(g.targets),
+                     "points": b64_f32(g.points), "iterations": [int(v) for v in g.iterations],
+                     "error": [float(v) for v in g.error], "reason": list(g.reason)}
+
+
+def ellipsoid_axes(J: NDArray[np.float64]) -> NDArray[np.float64]:
+    """The axes ``σ_i u_i`` (rows) of the ellipsoid ``{J Jᵀ}^{1/2}``: ``J = U Σ Vᵀ``, ``J Jᵀ = U Σ² Uᵀ``."""
+    U, s, _ = np.linalg.svd(np.asarray(J, dtype=float), full_matrices=True)
+    sig = np.zeros(3)
+    sig[: len(s)] = s[:3]
+    return np.asarray((U * sig[None, :]).T, dtype=float)
