@@ -61,12 +61,11 @@ class MatplotlibView:
         self.widget: W.DOMWidget | None = None
         if offscreen:
             return
-        if self.live:
-            self.widget = self.fig.canvas  # ipympl's Canvas is a DOMWidget
-        else:
-            self.widget = W.Image(format="png", layout=W.Layout(width=f"{int(figsize[0] * dpi)}px",
-                                                                max_width="100%", height="auto"))
-        self.widget.add_class("ikteach-skeleton")
+        w: W.DOMWidget = (self.fig.canvas if self.live else  # ipympl's Canvas is a DOMWidget
+                          W.Image(format="png", layout=W.Layout(width=f"{int(figsize[0] * dpi)}px",
+                                                                max_width="100%", height="auto")))
+        w.add_class("ikteach-skeleton")
+        self.widget = w
 
     def _view_box(self, t: NDArray[np.float64]) -> Box:
         lo, hi = forward_kinematics(self.state.sk, self.state.pose).bounding_box()

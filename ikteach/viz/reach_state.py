@@ -25,8 +25,9 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..errors import IKTeachError, ParameterError, TargetError
 from ..ik.batch import solve_batch
+from ..ik.result import IKResult
 from ..ik.rules import METHODS
-from ..ik.solve import IKResult, solve
+from ..ik.solve import solve
 from ..kinematics.chain import Chain, default_chain_bones
 from ..kinematics.fk import forward_kinematics
 from ..model.skeleton import Pose, Skeleton
@@ -335,4 +336,8 @@ def _replace(s: ReachSettings, key: ParamKey, v: str | float | int) -> ReachSett
         return dataclasses.replace(s, method=str(v))
     if key == "max_iter":
         return dataclasses.replace(s, max_iter=int(v))
-    return dataclasses.replace(s, **{key: float(v)})
+    if key == "step":
+        return dataclasses.replace(s, step=float(v))
+    if key == "lam":
+        return dataclasses.replace(s, lam=float(v))
+    return dataclasses.replace(s, tol=float(v))

@@ -48,7 +48,7 @@ def b64_f32(a: ArrayLike) -> str:
     return base64.b64encode(np.ascontiguousarray(a, dtype="<f4").tobytes()).decode("ascii")
 
 
-class SkeletonView(anywidget.AnyWidget):  # type: ignore[misc]  # anywidget's base class is untyped
+class SkeletonView(anywidget.AnyWidget):
     """The browser's skeleton view (see the module docstring for the traits)."""
 
     _esm = t.Unicode(view_asset("reach_view.bundle.js")).tag(sync=True)

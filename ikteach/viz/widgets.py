@@ -33,7 +33,7 @@ import ipywidgets as W
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..ik.solve import IKResult
+from ..ik.result import IKResult
 from ..kinematics.chain import Chain, default_chain_bones
 from ..kinematics.jacobian import jacobian
 from ..model.skeleton import Pose, Skeleton
@@ -264,7 +264,7 @@ class ReachPanel:
     def _ipython_display_(self) -> None:
         from IPython.display import display
 
-        display(self.widget)
+        display(self.widget)  # type: ignore[no-untyped-call]  # IPython's display is untyped
 
     # -- drawing --------------------------------------------------------------------------------
     def _show_errors(self, errs: NDArray[np.float64], k: int | None = None) -> None:
