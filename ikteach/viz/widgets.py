@@ -101,7 +101,7 @@ class ReachPanel:
                  step: float = 1.0, lam: float = 0.1, tol: float = 1e-3, max_iter: int = 100,
                  view: ViewName | None = None, live: bool | None = None, warm_start: bool | None = None,
                  figsize: tuple[float, float] = (5.0, 4.6), dpi: float = 80, names: bool = False,
-                 precompute: int = 9, **solve_kw: Any) -> None:
+                 precompute: int = 9, **solve_kw: object) -> None:
         self.view_name = _choose_view(view, live)
         browser = self.view_name == "browser"
         self.state = ReachState.build(sk, pose, start, end, method, target=target, step=step, lam=lam, tol=tol,
@@ -167,7 +167,7 @@ class ReachPanel:
         return self.state.box
 
     @property
-    def solve_kw(self) -> dict[str, Any]:
+    def solve_kw(self) -> dict[str, object]:
         """Keyword arguments every solve passes to :func:`ikteach.solve` (``limits`` follows the toggle)."""
         return {**self.state.solve_kw, "limits": self.state.settings.limits}
 
@@ -410,7 +410,7 @@ class ReachPanel:
 
     # -- actions (also the public API) ----------------------------------------------------------
     def _solve(self, max_iter: int | None = None, *, from_start: bool = False, ack: int | None = None,
-               new_gen: bool = False) -> Any:
+               new_gen: bool = False) -> IKResult | None:
         res = self.state.solve(max_iter, from_start=from_start)
         self._show_messages()
         if res is None:
@@ -425,7 +425,7 @@ class ReachPanel:
         self._show_pose(ack=ack, new_gen=new_gen)
         return res
 
-    def set_target(self, x: float, y: float, z: float) -> Any:
+    def set_target(self, x: float, y: float, z: float) -> IKResult | None:
         """Move the target sliders to ``(x, y, z)`` and solve once (the sliders' own callback path).
 
         Returns the new ``IKResult``, or ``None`` when the point is not finite or outside the slider
@@ -456,11 +456,11 @@ class ReachPanel:
             out.append(float(min(max(s.min + k * s.step, s.min), s.max)))
         return out
 
-    def solve(self) -> Any:
+    def solve(self) -> IKResult | None:
         """Solve from the current pose with the current settings (the *solve* button)."""
         return self._solve()
 
-    def iterate(self) -> Any:
+    def iterate(self) -> IKResult | None:
         """One iteration from the current pose (the *1 iteration* button)."""
         return self._solve(max_iter=1)
 
