@@ -78,4 +78,5 @@ def fetch(force: bool = False) -> None:
 
 if __name__ == "__main__":
     fetch(force="--force" in sys.argv[1:])
-    print(f"docs/fetch_js.py: {VENDOR.relative_to(HERE.parent)} ready ({', '.join(f'{k}@{v}' for k, v in PACKAGES.items())})")
+    versions = ", ".join(f"{k}@{v}" for k, v in PACKAGES.items())
+    print(f"docs/fetch_js.py: {VENDOR.relative_to(HERE.parent)} ready ({versions})")

@@ -31,10 +31,17 @@
 
   const fitDisplayMaths = () => {
     for (const box of document.querySelectorAll("div.math mjx-container[display='true']")) {
-      box.style.fontSize = "";
+      // MathJax sets its own font-size (in %, to match the text's x-height): scale from that.
+      if (box.dataset.ikteachFontSize === undefined) {
+        box.dataset.ikteachFontSize = box.style.fontSize;
+      }
+      const base = box.dataset.ikteachFontSize;
+      const basePercent = base.endsWith("%") ? parseFloat(base) : 100;
+      box.style.fontSize = base;
       const scale = box.clientWidth / box.scrollWidth;
       if (scale < 1) {
-        box.style.fontSize = `${Math.max(MIN_SCALE * 100, Math.floor(scale * 98)) / 100}em`;
+        const percent = Math.max(MIN_SCALE, scale * 0.98) * basePercent;
+        box.style.fontSize = `${percent.toFixed(1)}%`;
       }
     }
     document.documentElement.dataset.ikteachMathsFitted = "yes";

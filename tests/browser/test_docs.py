@@ -5,16 +5,25 @@ Needs ``docs/_build/html`` (``python -m sphinx -W -b html docs docs/_build/html`
 
 from __future__ import annotations
 
+import base64
+import io
+import json
+import sys
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
+from urllib.parse import unquote, urlparse
 
 import pytest
 
 from . import contract as C
-from .conftest import DOCS_HTML, NOTEBOOKS, REQUIRE, notebooks, unavailable
+from .conftest import DOCS_HTML, NOTEBOOKS, REQUIRE, SCREENSHOTS, PageLog, notebooks, unavailable
 
-FIXED_PAGES = ["index", "getting_started", "conventions", "cli", "api"]
+#: Every page of the site: each Markdown page of docs/ and each course notebook.
+FIXED_PAGES = sorted(p.stem for p in (DOCS_HTML.parents[2] / "docs").glob("*.md") if p.stem != "README")
 PAGES = FIXED_PAGES + [f"notebooks/{nb.stem}" for nb in notebooks()]
+WIDTHS = (1280, 390)  # a projector / laptop, and a phone
+MIN_FIGURE_TEXT_PX = 10.0
 
 
 def _html(page_name: str) -> str:
@@ -134,7 +143,8 @@ def test_api_lists_solve_and_jacobian_with_rendered_maths(docs_site: str, page: 
     page.wait_for_selector(C.MATHJAX_OUTPUT, timeout=15_000)
     assert page.locator(C.MATHJAX_OUTPUT).count() >= 1
     assert page.locator(C.MATHJAX_ERROR).count() == 0, "MathJax could not typeset some maths"
-    unrendered = page.eval_on_selector_all("span.math, div.math", "els => els.filter(e => !e.querySelector('mjx-container')).length")
+    unrendered = page.eval_on_selector_all("span.math, div.math",
+                                           "els => els.filter(e => !e.querySelector('mjx-container')).length")
     assert unrendered == 0, f"{unrendered} maths elements were not typeset"
     for name in ("solve", "jacobian"):
         n = page.eval_on_selector(C.API_ENTRY.format(name=name),
@@ -149,3 +159,275 @@ def test_api_lists_solve_and_jacobian_with_rendered_maths(docs_site: str, page: 
     assert any("vendor/mathjax" in s for s in src), f"MathJax is not served by the site: {src}"
     assert page.log.errors() == []
     shoot(page, "docs-api", full_page=False)
+
+
+# --- the site as a course: every page at two widths ---------------------------------------------------
+@pytest.fixture
+def page_at(browser: Any) -> Iterator[Callable[[int], Any]]:
+    """``page_at(width)``: a fresh page of that viewport width (900 px high) with a :class:`PageLog`."""
+    contexts: list[Any] = []
+
+    def make(width: int) -> Any:
+        context = browser.new_context(viewport={"width": width, "height": 900}, device_scale_factor=1)
+        contexts.append(context)
+        pg = context.new_page()
+        pg.set_default_timeout(30_000)
+        pg.log = PageLog()  # type: ignore[attr-defined]
+        pg.log.attach(pg)
+        return pg
+
+    yield make
+    for context in contexts:
+        context.close()
+
+
+MENU_BUTTON = ".article-header-buttons .primary-toggle, .bd-header-article .primary-toggle:visible"
+SIDEBAR = "#pst-primary-sidebar"
+SIDEBAR_DIALOG = "dialog#pst-primary-sidebar-modal"
+
+
+def _sidebar_state(page: Any) -> dict[str, Any]:
+    return dict(page.evaluate("""() => {
+        const s = document.querySelector('#pst-primary-sidebar');
+        const d = document.querySelector('dialog#pst-primary-sidebar-modal');
+        const r = s.getBoundingClientRect();
+        const links = [...document.querySelectorAll('dialog[open] .bd-links a, #pst-primary-sidebar .bd-links a')]
+            .filter(a => { const q = a.getBoundingClientRect();
+                           return q.width > 0 && q.right > 0 && q.left < innerWidth
+                                  && getComputedStyle(a).visibility === 'visible'; });
+        return {sidebar_visible: getComputedStyle(s).visibility === 'visible' && r.right > 0 && r.width > 0,
+                dialog_open: !!(d && d.open), links: links.map(a => a.getAttribute('href'))};
+    }"""))
+
+
+@pytest.mark.parametrize("width", WIDTHS)
+def test_menu_button_opens_the_site_menu_on_every_page(docs_site: str, page_at: Callable[[int], Any],
+                                                       width: int, shoot: Any) -> None:
+    """The article header's ☰ opens the navigation: at 390 px as a dialog with the course's links
+    (Escape closes it), at 1280 px it hides the sidebar and brings it back."""
+    page = page_at(width)
+    failures = []
+    for name in PAGES:
+        _open(page, f"{docs_site}{name}.html")
+        button = page.locator(MENU_BUTTON).first
+        if not button.is_visible():
+            failures.append(f"{name}: no visible menu button")
+            continue
+        before = _sidebar_state(page)
+        button.click()
+        page.wait_for_timeout(400)
+        after = _sidebar_state(page)
+        if width < 992:
+            ok = (not before["dialog_open"] and after["dialog_open"]
+                  and len(after["links"]) >= len(PAGES) - 2)  # (api and the page itself may differ)
+            if name == "index":
+                shoot(page, f"docs-menu-open-{width}", full_page=False)
+            page.keyboard.press("Escape")
+            page.wait_for_timeout(300)
+            ok = ok and not _sidebar_state(page)["dialog_open"]
+        else:
+            button.click()
+            page.wait_for_timeout(400)
+            again = _sidebar_state(page)
+            ok = before["sidebar_visible"] and not after["sidebar_visible"] and again["sidebar_visible"]
+        if not ok:
+            failures.append(f"{name}: before {before}, after the click {after}")
+        errors = page.log.errors()
+        if errors:
+            failures.append(f"{name}: JavaScript errors {errors}")
+        page.log.clear()
+    assert not failures, f"at {width} px the menu button did not work:\n" + "\n".join(failures)
+
+
+_MATHS_BOXES = """() => [...document.querySelectorAll("div.math mjx-container[display='true']")].map((e, i) => {
+    e.dataset.ikteachMaths = String(i);
+    return {i, text: e.textContent.slice(0, 40), client: e.clientWidth, scroll: e.scrollWidth};
+})"""
+
+
+def _shot_of(page: Any, selector: str, pad: int = 8) -> bytes:
+    el = page.locator(selector)
+    el.scroll_into_view_if_needed()
+    box = el.bounding_box()
+    assert box is not None
+    clip = {"x": max(0.0, box["x"] - pad), "y": max(0.0, box["y"] - pad),
+            "width": box["width"] + 2 * pad, "height": box["height"] + 2 * pad}
+    return bytes(page.screenshot(clip=clip))
+
+
+def _maths_clipped(page: Any) -> list[str]:
+    """Display formulas of the open page that are cut off: wider than their box (scrolled), or
+    whose picture changes when their box stops clipping (``overflow: visible``)."""
+    found = []
+    for m in page.evaluate(_MATHS_BOXES):
+        if m["scroll"] > m["client"] + 1:
+            found.append(f"{m['text']!r} is {m['scroll']} px wide in a {m['client']} px column")
+            continue
+        sel = f"mjx-container[data-ikteach-maths='{m['i']}']"
+        clipped = _shot_of(page, sel)
+        page.eval_on_selector(sel, "e => { e.style.overflow = 'visible'; }")
+        free = _shot_of(page, sel)
+        page.eval_on_selector(sel, "e => { e.style.overflow = ''; }")
+        if clipped != free:
+            found.append(f"{m['text']!r}: its box cuts off part of the drawing")
+    return found
+
+
+@pytest.mark.parametrize("width", WIDTHS)
+def test_display_maths_is_never_clipped(docs_site: str, page_at: Callable[[int], Any], width: int) -> None:
+    page = page_at(width)
+    failures = []
+    n = 0
+    for name in PAGES:
+        if 'class="math' not in _html(name):
+            continue
+        _open(page, f"{docs_site}{name}.html")
+        page.wait_for_function("() => document.documentElement.dataset.ikteachMathsFitted === 'yes'",
+                               timeout=15_000)
+        n += page.locator("div.math mjx-container[display='true']").count()
+        failures += [f"{name}: {f}" for f in _maths_clipped(page)]
+    assert n > 0, "no display maths found on the site"
+    assert not failures, f"at {width} px:\n" + "\n".join(failures)
+
+
+def _png_bytes(src: str, page_url: str) -> bytes | None:
+    """The PNG behind an ``img`` (a ``data:`` URI, or a file of the built site)."""
+    if src.startswith("data:image/png;base64,"):
+        return base64.b64decode(src.split(",", 1)[1])
+    path = urlparse(src).path
+    if not path.endswith(".png"):
+        return None
+    file = DOCS_HTML / unquote(path).lstrip("/")
+    return file.read_bytes() if file.is_file() else None
+
+
+def figure_text_sizes(page: Any, page_url: str) -> list[dict[str, Any]]:
+    """Every matplotlib PNG of the open page: its natural and rendered width and its smallest text
+    in rendered pixels (the PNG's ``ikteach:min_text_px`` × rendered / natural width)."""
+    from PIL import Image
+
+    imgs = page.evaluate("""() => [...document.querySelectorAll('article img')].map(e => {
+        const r = e.getBoundingClientRect();
+        return {src: e.src, id: e.id, natural: e.naturalWidth, rendered: r.width};
+    })""")
+    out = []
+    for img in imgs:
+        data = _png_bytes(img["src"], page_url)
+        if data is None or not img["natural"]:
+            continue
+        text = Image.open(io.BytesIO(data)).text  # type: ignore[attr-defined]
+        if "Matplotlib" not in text.get("Software", ""):
+            continue
+        px = text.get("ikteach:min_text_px")
+        scale = img["rendered"] / img["natural"]
+        out.append({"img": img["id"] or img["src"].rsplit("/", 1)[-1][:40], "natural": img["natural"],
+                    "rendered": round(img["rendered"], 1), "min_text_px": None if px is None else float(px),
+                    "rendered_text_px": None if px is None else round(float(px) * scale, 2),
+                    "text": text.get("ikteach:min_text", "")})
+    return out
+
+
+FIGURE_PAGES = [p for p in PAGES if p.startswith("notebooks/")]
+FIGURE_REPORT = SCREENSHOTS / "figure_text.json"
+
+
+@pytest.mark.parametrize("width", WIDTHS)
+@pytest.mark.parametrize("name", FIGURE_PAGES)
+def test_figure_text_is_at_least_10px_at_the_rendered_size(docs_site: str, page_at: Callable[[int], Any],
+                                                            name: str, width: int) -> None:
+    """Each figure's smallest text, as the page shows it: recorded in the PNG when the site was built
+    (``docs/kernel_startup.py``) and scaled by the figure's rendered / natural width."""
+    page = page_at(width)
+    _open(page, f"{docs_site}{name}.html")
+    sizes = figure_text_sizes(page, f"{docs_site}{name}.html")
+    measured = [s for s in sizes if s["rendered_text_px"] is not None]
+    report = json.loads(FIGURE_REPORT.read_text()) if FIGURE_REPORT.is_file() else {}
+    report[f"{name}@{width}"] = {"figures": len(sizes),
+                                 "smallest_px": min((s["rendered_text_px"] for s in measured), default=None),
+                                 "sizes": sizes}
+    FIGURE_REPORT.parent.mkdir(parents=True, exist_ok=True)
+    FIGURE_REPORT.write_text(json.dumps(report, indent=1, sort_keys=True))
+    if sizes and not measured:
+        pytest.fail(f"{name}: {len(sizes)} figures but none records its text size: was the site built "
+                    "with docs/kernel_startup.py (docs/conf.py installs it)?")
+    small = [s for s in measured if s["rendered_text_px"] < MIN_FIGURE_TEXT_PX]
+    assert not small, (f"{name} at {width} px: {len(small)} of {len(measured)} figures show text smaller than "
+                       f"{MIN_FIGURE_TEXT_PX:g} px: " + "; ".join(
+                           f"{s['img']}: {s['text']!r} {s['min_text_px']:.1f} px drawn, shown at "
+                           f"{s['rendered']:.0f}/{s['natural']} px wide = {s['rendered_text_px']:.1f} px"
+                           for s in small[:6]))
+
+
+def _docs_module(name: str) -> Any:
+    docs = str(DOCS_HTML.parents[2] / "docs")
+    if docs not in sys.path:
+        sys.path.insert(0, docs)
+    return __import__(name)
+
+
+def test_exercises_page_lists_every_checker_with_its_notebook(docs_site: str, page: Any, shoot: Any) -> None:
+    course_pages = _docs_module("course_pages")
+    names = [name for name, _, _ in course_pages.checkers()]
+    assert len(names) >= 20
+    _open(page, docs_site + "exercises.html")
+    text = page.inner_text("article")
+    missing = [n for n in names if n not in text]
+    assert not missing, f"exercises.html does not list {missing}"
+    uses = course_pages.notebook_uses(notebooks())
+    unused = [n for n in names if n not in uses]
+    assert not unused, f"no notebook calls {unused}"
+    hrefs = page.eval_on_selector_all("article a[href*='notebooks/']", "els => els.map(e => e.href)")
+    for nb in {uses[n][0] for n in names}:
+        assert any(f"notebooks/{Path(nb).stem}.html" in h for h in hrefs), f"exercises.html does not link {nb}"
+    for h in set(hrefs):
+        r = page.request.get(h.split("#")[0])
+        assert r.ok, f"exercises.html links to {h}: HTTP {r.status}"
+    for width in WIDTHS:
+        page.set_viewport_size({"width": width, "height": 900})
+        shoot(page, f"docs-exercises-{width}", full_page=False)
+
+
+def test_students_site_has_no_solutions(docs_site: str) -> None:
+    """The reference solutions appear only in the teachers' build (``-t teacher``)."""
+    course_pages = _docs_module("course_pages")
+    assert not (DOCS_HTML / "teacher").exists(), "the students' site has a teacher/ folder"
+    import html
+    import inspect
+
+    bodies = []
+    for fn in course_pages.solutions():
+        last = inspect.getsource(fn).rstrip().splitlines()[-1].strip()
+        if len(last) > 25:
+            bodies.append(html.escape(last, quote=False))
+    assert len(bodies) >= 5
+    pages = [p for p in DOCS_HTML.rglob("*.html")]
+    leaks = [(p.relative_to(DOCS_HTML).as_posix(), b) for p in pages for b in bodies
+             if b in p.read_text(errors="replace")]
+    assert not leaks, f"solution code on the students' site: {leaks[:5]}"
+
+
+def test_notebook_pages_offer_the_notebook_and_a_launch_link(docs_site: str, page: Any) -> None:
+    for nb in notebooks():
+        _open(page, f"{docs_site}notebooks/{nb.stem}.html")
+        links = page.eval_on_selector_all(".article-header-buttons a[href]", "els => els.map(e => e.href)")
+        ipynb = [h for h in links if h.endswith(f"{nb.name}") and "_sources" in h]
+        assert ipynb, f"{nb.name}: no download link to the notebook in {links}"
+        r = page.request.get(ipynb[0])
+        assert r.ok and json.loads(r.body())["cells"], f"{nb.name}: the download link {ipynb[0]} does not serve it"
+        assert any(h.endswith(f"/lab/tree/{nb.name}") for h in links), f"{nb.name}: no JupyterLab link in {links}"
+
+
+@pytest.mark.parametrize("width", WIDTHS)
+def test_screenshots_of_the_course_pages(docs_site: str, page_at: Callable[[int], Any], width: int,
+                                         shoot: Any) -> None:
+    """Screenshots to look at (tests/browser/screenshots/docs-*-WIDTH.png): the index, the
+    conventions, the first notebook and the exercises."""
+    page = page_at(width)
+    first = f"notebooks/{notebooks()[0].stem}" if notebooks() else "index"
+    for name in ("index", "conventions", first, "exercises"):
+        _open(page, f"{docs_site}{name}.html")
+        assert page.log.errors() == [], f"{name}: JavaScript errors"
+        shoot(page, f"docs-{Path(name).name}-{width}", full_page=False)
+    _open(page, f"{docs_site}conventions.html")
+    page.locator("div.math").nth(4).scroll_into_view_if_needed()
+    shoot(page, f"docs-conventions-pinv-{width}", full_page=False)
