@@ -166,13 +166,16 @@ def _entries(path: Path, lines: list[AsfLine]) -> tuple[dict[str, AsfLine], list
 
 def unit_direction(path: Path, line: AsfLine) -> Vec3:
     """The ``direction`` as a unit vector (or zero), without overflow for huge components or
-    underflow for tiny ones: ``d / max|d_i|`` first, then ``/ ‖·‖``."""
+    underflow for tiny ones: ``d / max|d_i|`` first, then ``/ ‖·‖``; a direction that is a unit
+    vector to rounding is kept as written."""
     d = _vec3(path, line, "direction")
     big = max(abs(v) for v in d)
     if big == 0:
         return (0.0, 0.0, 0.0)
     x, y, z = (v / big for v in d)
     n = math.sqrt(x * x + y * y + z * z)
+    if abs(big * n - 1.0) <= 4e-16:
+        return d  # already a unit vector (as ikteach writes them): kept as written, so save → load is exact
     return (x / n, y / n, z / n)
 
 
