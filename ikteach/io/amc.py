@@ -170,6 +170,8 @@ class AmcReader:
             return None
         name = toks[0]
         if len(toks) == 1 and name.isascii() and name.lstrip("-").isdigit():
+            if len(name.lstrip("-")) > 18:
+                raise IKFileError(self.path, ln, f"frame number {name} is too large (at most 18 digits)")
             self._new_frame(ln, int(name))
             return None
         if self.index is None:

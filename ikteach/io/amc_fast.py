@@ -59,7 +59,7 @@ class FrameTemplate:
 
 
 def _numbers(nums: list[str], k: int, last: int) -> NDArray[np.int64] | None:
-    if not all(map(str.isdigit, nums)) or not all(map(str.isascii, nums)):
+    if not all(map(str.isdigit, nums)) or not all(map(str.isascii, nums)) or max(map(len, nums)) > 18:
         return None
     numbers = np.fromiter(map(int, nums), dtype=np.int64, count=k)
     if numbers[0] <= last or (k > 1 and not bool((np.diff(numbers) > 0).all())):
