@@ -1,4 +1,4 @@
-"""Forward kinematics against an independent reference (DESIGN.md §2 written out longhand).
+"""Forward kinematics against an independent reference (W_i = W_p C_i M_i C_i⁻¹ written out longhand).
 
 The longhand FK below uses plain Python lists and loops, its own ``Rx``/``Ry``/``Rz`` and numbers
 parsed from the file text by the tests' own readers, never the library's array code.

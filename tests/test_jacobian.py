@@ -1,4 +1,4 @@
-"""Analytic Jacobian (DESIGN.md §2: ∂e/∂θ_k = a_k × (e − p_i)) against central differences through
+"""Analytic Jacobian (∂e/∂θ_k = a_k × (e − p_i)) against central differences through
 full FK, on every bone of every skeleton we have, DOF subsets, non-XYZ axis orders, root
 translation, several effectors, and the zero columns of bones that do not move the end point."""
 
@@ -213,7 +213,8 @@ def test_columns_of_non_ancestors_are_zero() -> None:
 
 
 def test_jacobian_columns_are_axis_cross_lever_arm() -> None:
-    """Column k is a_k × (e − p_i) with the Euler axes of DESIGN.md §2 written out longhand."""
+    """Column k is a_k × (e − p_i) with the Euler axes written out longhand
+    (a_z = G e_z, a_y = G Rz e_y, a_x = G Rz Ry e_x)."""
     arm = ik.serial_chain([0.18, 0.30, 0.25, 0.08], dofs=[("rx", "ry", "rz")] * 4)
     ch = ik.Chain(arm, end="link4")
     th = np.random.default_rng(11).uniform(-np.pi, np.pi, 12)
