@@ -4,8 +4,9 @@
 
 Targets (issue 2): FK of all 517 frames of ``07_05-walk`` in one call at least 20x faster than the
 per-frame, per-bone Python loop below and under 10 ms median; loading the AMC under 100 ms median.
-The loop baseline is DESIGN.md §2 written out with Python floats and lists (no numpy), one frame
-and one bone at a time; both results are asserted equal before anything is timed.
+The loop baseline is the FK recursion (``W_i = W_p C_i M_i C_i⁻¹``, ``start_i = start_p + W_p (t_i + τ_i)``,
+``end_i = start_i + W_i v_i``) written out with Python floats and lists (no numpy), one frame and one
+bone at a time; both results are asserted equal before anything is timed.
 """
 
 from __future__ import annotations
