@@ -122,7 +122,8 @@ def start_pose(ld: Loaded, number: int | None) -> tuple[Pose, int | None]:
 def units_of(sk: Skeleton) -> dict[str, Any]:
     """The length / angle / mass units as the file gives them, and the scale applied on loading."""
     if sk.fmt == "asf":
-        u = sk.meta.get("units", {})
+        raw = sk.meta.get("units")
+        u = raw if isinstance(raw, dict) else {}
         return {"length": u.get("length", 1.0), "angle": sk.meta.get("angle_unit", "deg"),
                 "mass": u.get("mass", 1.0), "scale": sk.scale}
     return {"length": 1.0, "angle": "deg", "scale": sk.scale}

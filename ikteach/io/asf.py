@@ -97,7 +97,8 @@ def _g(v: float) -> str:
 
 def _header_lines(sk: Skeleton, angle: str) -> list[str]:
     meta = sk.meta
-    units = dict(meta.get("units", {}))
+    raw_units = meta.get("units")
+    units = dict(raw_units) if isinstance(raw_units, dict) else {}
     length = meta.get("length_name") or _g(units.get("length", 1.0))
     L = [f"# written by ikteach from {sk.source or sk.name}"]
     if meta.get("version"):
@@ -105,9 +106,10 @@ def _header_lines(sk: Skeleton, angle: str) -> list[str]:
     L += [f":name {sk.name}", ":units", f"  mass {_g(units.get('mass', 1.0))}", f"  length {length}",
           f"  angle {angle}"]
     L += [f"  {k} {_g(v)}" for k, v in units.items() if k not in ("mass", "length", "angle")]
-    if meta.get("documentation"):
+    doc = meta.get("documentation")
+    if isinstance(doc, list) and doc:
         L.append(":documentation")
-        L.extend(meta["documentation"])
+        L.extend(str(line) for line in doc)
     return L
 
 

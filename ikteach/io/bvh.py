@@ -536,7 +536,8 @@ def _hierarchy_lines(sk: Skeleton, plan: _WritePlan) -> Iterator[str]:
     kids: dict[int, list[int]] = {i: [] for i in range(sk.n_bones)}
     for k in range(1, sk.n_bones):
         kids[int(sk.parent[k])].append(k)
-    ends = sk.meta.get("end_sites", {}) if plan.native else {}
+    end_sites = sk.meta.get("end_sites")
+    ends = end_sites if plan.native and isinstance(end_sites, dict) else {}
     yield "HIERARCHY"
     todo: list[tuple[int, int, bool]] = [(0, 0, True)]
     while todo:
