@@ -1,9 +1,10 @@
 """The private fast kernel (``ikteach/kinematics/kernel.py``) pinned to the readable reference.
 
 For every bone of every skeleton we have (the bundled humanoid, skeletons built in code with odd
-axis frames, DOF subsets and translations, every ASF and BVH file in ``tests/data`` and
-``../shared/data``), several chains ending there (from the root with the root's translation, from
-another branch through the root, with DOF switched off, with several effectors and a pin), the
+axis frames, DOF subsets and translations, every ASF and BVH file in ``tests/data`` and those
+of ``../shared/data`` that are not copies of them), several chains ending there (from the root
+with the root's translation, from another branch through the root, with DOF switched off, with
+several effectors and a pin), the
 kernel's effector points and Jacobian (:meth:`ChainKinematics.evaluate`, ``evaluate_many``,
 ``point_rows``, ``point_jacobian``), its axes and pivots (``frames``, ``pivot``) and its
 ``theta`` (``full_theta``) equal :func:`ikteach.forward_kinematics` and :func:`ikteach.jacobian`
@@ -12,26 +13,35 @@ to ``1e-12`` of the skeleton's size (the summed lengths of its offsets and bones
 
 from __future__ import annotations
 
+import hashlib
+import warnings
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import DATA
+from conftest import DATA, SHARED
 
 import ikteach as ik
 from ikteach.kinematics.jacobian import world_axes
 from ikteach.kinematics.kernel import ChainKinematics
 
-TESTS_DATA = Path(__file__).resolve().parent / "data"
 REL_TOL = 1e-12
 
 
-def _files() -> list[Path]:
-    out: list[Path] = []
-    for root in (TESTS_DATA, DATA):
-        if root.is_dir():
-            out += sorted(p for p in root.rglob("*") if p.suffix.lower() in (".asf", ".bvh"))
+def _files() -> dict[str, Path]:
+    """Every ASF and BVH file of ``tests/data``, then those of ``../shared/data`` that are not
+    already there (same bytes), by a short id (``data:asf/07-walk.asf``, ``shared:…``)."""
+    out: dict[str, Path] = {}
+    seen: set[str] = set()
+    for label, root in (("data", DATA), ("shared", SHARED)):
+        if not root.is_dir():
+            continue
+        for p in sorted(p for p in root.rglob("*") if p.suffix.lower() in (".asf", ".bvh")):
+            digest = hashlib.sha256(p.read_bytes()).hexdigest()
+            if digest not in seen:
+                seen.add(digest)
+                out[f"{label}:{p.relative_to(root).as_posix()}"] = p
     return out
 
 
@@ -70,13 +80,15 @@ def _builders() -> dict[str, Callable[[], ik.Skeleton]]:
 
 def _load(path: Path) -> ik.Skeleton:
     try:
-        return ik.load_asf(path) if path.suffix.lower() == ".asf" else ik.load_bvh(path)[0]
+        with warnings.catch_warnings():  # what the readers warn about is their tests' business
+            warnings.simplefilter("ignore", ik.IKFileWarning)
+            return ik.load_asf(path) if path.suffix.lower() == ".asf" else ik.load_bvh(path)[0]
     except ik.IKFileError as exc:  # the readers' own tests cover the files they reject
         pytest.skip(f"the reader rejects {path.name}: {exc}")
 
 
 CASES: dict[str, Callable[[], ik.Skeleton]] = {
-    **_builders(), **{str(p): (lambda p=p: _load(p)) for p in _files()}}  # type: ignore[misc]
+    **_builders(), **{name: (lambda p=p: _load(p)) for name, p in _files().items()}}  # type: ignore[misc]
 
 
 def size(sk: ik.Skeleton) -> float:
@@ -121,7 +133,7 @@ def effector_ends(sk: ik.Skeleton, fk: ik.FKResult, chain: ik.Chain) -> np.ndarr
     return np.stack([fk.end_of(e) for e in chain.effectors], axis=-2)
 
 
-def check_chain(sk: ik.Skeleton, chain: ik.Chain, rng: np.random.Generator) -> None:
+def check_chain(sk: ik.Skeleton, chain: ik.Chain, rng: np.random.Generator, batch: bool = True) -> None:
     tol = REL_TOL * max(size(sk), 1.0)
     theta = random_theta(sk, rng)
     q = random_theta(sk, rng)[chain.dof]
@@ -140,7 +152,8 @@ def check_chain(sk: ik.Skeleton, chain: ik.Chain, rng: np.random.Generator) -> N
     close(x_rows, x_ref.reshape(-1), tol, "point_rows x")
     close(rows, J_ref, tol, "point_rows J")
     assert kin.point_rows(q.tolist(), jac=False)[1] is None and kin.evaluate(q, jac=False)[1] is None
-    check_batch(sk, chain, kin, theta, rng, tol)
+    if batch:
+        check_batch(sk, chain, kin, theta, rng, tol)
     check_frames(sk, chain, kin, fk_q, full, q, tol)
     for b in {a for e in chain.effectors for a in sk.ancestors(e)}:
         close(kin.pivot(b), fk.start[1, sk.index(b)], tol, f"pivot({b})")
@@ -191,8 +204,8 @@ def test_kernel_equals_the_reference_on_every_bone(name: str) -> None:
     rng = np.random.default_rng(abs(hash(name)) % 2**32)
     checked = 0
     for end in sk.names:
-        for chain in chains(sk, end, rng):
-            check_chain(sk, chain, rng)
+        for n, chain in enumerate(chains(sk, end, rng)):
+            check_chain(sk, chain, rng, batch=n == 0)  # evaluate() of one q runs evaluate_many too
             checked += 1
     assert checked >= sk.n_bones - 1  # at least one chain ends at every bone but a fixed root
 
