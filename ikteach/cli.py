@@ -35,6 +35,7 @@ from .io.amc import load_amc
 from .io.asf import load_asf
 from .io.bundled import default_paths, load_default
 from .io.bvh import load_bvh
+from .io.text import sniff_encoding
 from .kinematics.clip import clip_bounds
 from .kinematics.fk import forward_kinematics
 from .model.skeleton import Motion, Pose, Skeleton
@@ -63,9 +64,11 @@ def file_kind(path: str | Path) -> str:
         return suffix
     try:
         with p.open("rb") as fh:
-            head = fh.read(4096).decode("latin-1")
+            raw = fh.read(4096)
     except OSError:
         return "asf"  # the ASF reader then reports the missing/unreadable file properly
+    codec, bom = sniff_encoding(raw)  # the readers' rule: BOM, UTF-16 without one, else UTF-8
+    head = raw[bom:].decode(codec if codec != "utf-8" else "latin-1", errors="replace")
     words = [w for ln in head.splitlines() if not ln.lstrip().startswith("#") for w in ln.split()]
     return "bvh" if words[:1] and words[0].upper() == "HIERARCHY" else "asf"
 

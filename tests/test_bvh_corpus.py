@@ -1,5 +1,5 @@
 """Real BVH files from many writers (``tests/data/wild/bvh``, credited in ``tests/data/README.md``,
-plus the non-redistributable ones in ``../shared/data`` when present).
+plus the non-redistributable ones in ``../shared/data`` when present, and CMU's ``02_01``).
 
 For every file: it loads with the counts its text gives; world joint positions agree with a
 longhand float64 BVH FK written here (1e-10 × the clip's size), with bvhio (float32 inside:
@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import DATA
+from conftest import SHARED
 
 import ikteach
 
@@ -34,13 +34,12 @@ WRITERS = {
     "sl_opencollar_kneel_alt.bvh": "Second Life animation (Poser-style export)",
     "sl_opencollar_stiffneck_bento.bvh": "Second Life Bento animation (Blender + Avastar)",
 }
-SHARED = ["wild/bvh/bandai1_bow_active_001.bvh", "wild/bvh/pymo_AV_8Walk_Meredith_HVHA_Rep1.bvh",
-          "wild/bvh/bvhpython_test_freebvh.bvh", "bvh/02_01.bvh"]
+SHARED_FILES = ["wild/bvh/bandai1_bow_active_001.bvh"]  # CC BY-NC: read there, never copied
 
 
 def _files() -> list[Path]:
-    out = sorted(HERE.glob("*.bvh"))
-    out += [DATA / rel for rel in SHARED if (DATA / rel).is_file()]
+    out = sorted(HERE.glob("*.bvh")) + [HERE.parent.parent / "bvh" / "02_01.bvh"]
+    out += [SHARED / rel for rel in SHARED_FILES if (SHARED / rel).is_file()]
     return out
 
 
@@ -48,7 +47,7 @@ FILES = _files()
 
 
 def _id(p: Path) -> str:
-    return ("shared:" if not p.is_relative_to(HERE) else "") + p.name
+    return ("shared:" if p.is_relative_to(SHARED) else "") + p.name
 
 
 def test_the_corpus_has_six_writers_in_the_repository() -> None:
@@ -224,7 +223,7 @@ def test_save_then_load_is_exact(clip, tmp_path: Path) -> None:
 
 
 def test_bandai_namco_comes_out_at_its_real_size() -> None:
-    p = DATA / "wild/bvh/bandai1_bow_active_001.bvh"
+    p = SHARED / "wild/bvh/bandai1_bow_active_001.bvh"
     if not p.is_file():
         pytest.skip(f"{p} not present (CC BY-NC: only in ../shared/data)")
     sk, m = ikteach.load_bvh(p)
