@@ -1,6 +1,6 @@
 """Exercises of notebooks 1 and 2: the error vector, an ASF bone's rotation, the FK recursion.
 
-Conventions (DESIGN.md §2): ``e = t − x``; for ``dof rx ry rz`` the AMC angles give
+Conventions (the site's conventions page): ``e = t − x``; for ``dof rx ry rz`` the AMC angles give
 ``M = Rz(γ) · Ry(β) · Rx(α)``; the world rotation is ``W_i = W_p · C_i · M_i · C_i⁻¹``.
 """
 
@@ -80,7 +80,7 @@ def check_local_rotation(fn: Callable[..., Any], quiet: bool = False) -> Check:
 
 
 def check_world_rotation(fn: Callable[..., Any], quiet: bool = False) -> Check:
-    """``fn(W_p, C, M) → W``: the bone's world rotation ``W = W_p · C · M · C⁻¹`` (DESIGN.md §2)."""
+    """``fn(W_p, C, M) → W``: the bone's world rotation ``W = W_p · C · M · C⁻¹``."""
 
     def run() -> str:
         rng = np.random.default_rng(3)

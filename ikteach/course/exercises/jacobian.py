@@ -1,6 +1,6 @@
 """Exercises of notebook 3: the Jacobian of a planar 2-link arm, Euler-angle axes, one column.
 
-Conventions (DESIGN.md §2): ``∂e/∂θ_k = a_k × (e − p_i)``; for ``M = Rz(γ) Ry(β) Rx(α)`` acting in
+Conventions (the site's conventions page): ``∂e/∂θ_k = a_k × (e − p_i)``; for ``M = Rz(γ) Ry(β) Rx(α)`` acting in
 ``G = W_p · C``: ``a_z = G e_z``, ``a_y = G Rz(γ) e_y``, ``a_x = G Rz(γ) Ry(β) e_x``.
 """
 
