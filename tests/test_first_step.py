@@ -167,3 +167,49 @@ def test_bad_numbers_in_the_variables_are_parameter_errors(monkeypatch: pytest.M
     monkeypatch.setenv(var, value)
     with pytest.raises(ikteach.ParameterError, match=re.escape(message)):
         ikteach.course_setup()
+
+
+def test_the_app_started_at_the_root_with_the_printed_variables_loads_the_homework(tmp_path: Path) -> None:
+    """``IKTEACH_ASF=../shared/… ikteach app NB`` at the repository root: Voilà runs the kernel in
+    the notebook's folder, the relative paths still name the homework files."""
+    pytest.importorskip("voila")
+    if not DATA.is_dir():
+        pytest.skip(f"course data not found at {DATA}")
+    import signal
+    import socket
+    import time
+    import urllib.request
+
+    words = shlex.split(dict(printed_commands())["notebooks/01_start_here.ipynb"])
+    env = _clean_env(**dict(w.split("=", 1) for w in words if w.startswith("IKTEACH_")))
+    nb = tmp_path / "elsewhere" / "show_setup.ipynb"
+    nb.parent.mkdir()
+    nb.write_text(json.dumps({"cells": [{"cell_type": "code", "metadata": {}, "execution_count": None, "outputs": [],
+                                         "source": "import ikteach\nprint(ikteach.course_setup())"}],
+                              "metadata": {"kernelspec": {"name": "python3", "display_name": "Python 3",
+                                                          "language": "python"}},
+                              "nbformat": 4, "nbformat_minor": 5}))
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    log = (tmp_path / "app.log").open("wb")
+    shell = f"cd {shlex.quote(str(REPO))} && exec {shlex.quote(sys.executable)} -m ikteach app {shlex.quote(str(nb))}"
+    proc = subprocess.Popen(["bash", "-c", f"{shell} --port {port}"], env=env, stdout=log, stderr=subprocess.STDOUT,
+                            stdin=subprocess.DEVNULL, start_new_session=True)  # bash sets PWD, as when pasted
+    try:
+        deadline = time.monotonic() + 120
+        while "is served at" not in (tmp_path / "app.log").read_text(errors="replace"):
+            assert proc.poll() is None and time.monotonic() < deadline, (tmp_path / "app.log").read_text()[-2000:]
+            time.sleep(0.5)
+        with urllib.request.urlopen(f"http://127.0.0.1:{port}/", timeout=120) as r:
+            page = r.read().decode(errors="replace")
+    finally:
+        os.killpg(proc.pid, signal.SIGINT)
+        try:
+            proc.wait(20)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+        log.close()
+    assert "IKFileError" not in page
+    assert "CourseSetup(nycu_skeleton.asf + nycu_IK.amc, scale 0.4" in page
