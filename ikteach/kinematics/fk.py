@@ -74,11 +74,6 @@ def local_rotation(sk: Skeleton, i: int, theta: NDArray[np.float64]) -> NDArray[
     return L_i
 
 
-def local_rotations(sk: Skeleton, theta: NDArray[np.float64]) -> NDArray[np.float64]:
-    """``L_i = C_i M_i C_i⁻¹`` for every bone: ``(…, bones, 3, 3)`` for ``theta`` ``(…, n_dof)``."""
-    return np.stack([local_rotation(sk, i, theta) for i in range(sk.n_bones)], axis=-3)
-
-
 def translations(sk: Skeleton, theta: NDArray[np.float64]) -> NDArray[np.float64]:
     """``t_i + τ_i`` for every bone: ``(…, bones, 3)``, the offsets plus the translation DOF."""
     t = np.broadcast_to(sk.offset, theta.shape[:-1] + sk.offset.shape).copy()

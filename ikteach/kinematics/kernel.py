@@ -193,7 +193,7 @@ class ChainKinematics:
         self.drives_of = prog.drives_of
         self._th: list[float] = theta.tolist()
         sk = chain.skeleton
-        self._fixed = {s: _to9(local_rotation(sk, prog.bone[s], theta)) if prog.ops[s][6] else _I9
+        self._fixed = {s: _to9(local_rotation(sk, prog.bone[s], theta)) if prog.ops[s][6] else _I9  # [6]: rotations
                        for s in prog.fixed_rot}
         n = len(prog.ops)
         W: list[Mat9] = [_I9] * (n + 1)  # index -1 (the root's parent): identity and origin
