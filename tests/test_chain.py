@@ -71,3 +71,19 @@ def test_reach_bounds_the_distance(sk) -> None:
     arm = ik.serial_chain([0.18, 0.30, 0.25, 0.08], dofs=[("rx", "ry", "rz")] * 4)
     assert ik.Chain(arm, end="link4").reach == pytest.approx(0.81)
     np.testing.assert_array_equal(ik.Chain(arm, end="link4").lower, np.full(12, -np.inf))
+
+
+def test_a_chain_through_the_root_solves_with_every_method() -> None:
+    """Path bones below the root on the start's branch move no effector: the solvers leave them
+    alone (zero Jacobian columns; CCD skips them) and still reach the target."""
+    sk, motion = ik.load_default()
+    ch = ik.Chain(sk, start="lfemur", end="rhand")
+    pose = motion.pose(0)
+    anc = set(sk.ancestors("rhand"))
+    off = [j for j, (b, _) in enumerate(ch.dof_names) if b not in anc]
+    assert off, "the chain has DOF on the start's branch"
+    target = ik.effector_points(sk, pose, ch)[0] + 0.05
+    for method in ("ccd", "dls", "pinv"):
+        r = ik.solve(sk, pose, target, chain=ch, method=method, max_iter=200)
+        assert r.success, (method, r)
+        np.testing.assert_array_equal(r.pose.theta[ch.dof[off]], pose.theta[ch.dof[off]])

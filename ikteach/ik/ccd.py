@@ -51,7 +51,10 @@ def ccd_sweep(kin: ChainKinematics, q: Array, target: Array, lower: Array, upper
     for c in reversed(range(kin.n_dof)):
         xs, axes, taxes, P = kin.frames(q)
         rot = [(s, a) for cc, s, a, _ in axes if cc == c]
-        s, a_t = rot[0] if rot else next((s, a) for cc, s, a in taxes if cc == c)
+        trans = [(s, a) for cc, s, a in taxes if cc == c]
+        if not rot and not trans:  # a bone on the path that moves no effector (start on another branch)
+            continue
+        s, a_t = rot[0] if rot else trans[0]
         drives = kin.drives_of[s]  # the effectors this DOF's bone moves
         pairs = [(x, t) for l, (x, t) in enumerate(zip(xs, target, strict=True)) if l in drives]
         a = np.array(a_t)
