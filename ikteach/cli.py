@@ -478,10 +478,13 @@ def _cmd_course(args: argparse.Namespace) -> int:
     if args.amc and not args.asf:
         raise ValueError("--amc needs --asf (the skeleton the motion belongs to)")
     done = copy_course(args.folder, asf=args.asf, amc=args.amc, scale=args.scale, force=args.force)
-    data = ", ".join(f"data/{p.name}" for p in done.data)
+    data = ", ".join(p.relative_to(done.folder).as_posix() for p in done.data)
     print(f"ikteach course: {len(done.notebooks)} notebooks and {data} copied into {done.folder}")
     print("Open the course (from this folder) with:\n")
     print(f"    {done.command}\n")
+    if done.homework_command and not done.env:
+        print("or, on the course homework files (scale 0.4, lowerback → rfingers, the homework's target):\n")
+        print(f"    {done.homework_command}\n")
     if importlib.util.find_spec("jupyterlab") is None:
         print('JupyterLab is not installed here: pip install "ikteach[lab]" first.')
     return 0

@@ -40,9 +40,16 @@ def test_course_copies_notebooks_and_data_and_prints_the_command(
     out = capsys.readouterr().out
     dest = tmp_path / "my course"
     assert sorted(p.name for p in dest.glob("*.ipynb")) == [p.name for p in NOTEBOOKS]
-    assert sorted(p.name for p in (dest / "data").iterdir()) == sorted(p.name for p in ikteach.default_paths())
+    assert sorted(p.name for p in (dest / "data").iterdir()) == sorted(
+        [p.name for p in ikteach.default_paths()] + ["homework"])
+    assert sorted(p.name for p in (dest / "data" / "homework").iterdir()) == ["README.md", "nycu_IK.amc",
+                                                                             "nycu_skeleton.asf"]
+    assert all((dest / "data" / "homework" / p.name).read_bytes() == p.read_bytes() for p in ikteach.homework_paths())
     assert "    jupyter lab 'my course/01_start_here.ipynb'\n" in out
-    assert f"{len(NOTEBOOKS)} notebooks and data/humanoid.asf, data/humanoid_walk.amc copied into {dest}" in out
+    assert ("    IKTEACH_ASF='my course/data/homework/nycu_skeleton.asf' IKTEACH_AMC='my course/data/homework/"
+            "nycu_IK.amc' IKTEACH_SCALE=0.4 jupyter lab 'my course/01_start_here.ipynb'\n") in out
+    assert (f"{len(NOTEBOOKS)} notebooks and data/humanoid.asf, data/humanoid_walk.amc, data/homework/"
+            f"nycu_skeleton.asf, data/homework/nycu_IK.amc, data/homework/README.md copied into {dest}") in out
 
 
 def test_course_never_overwrites_a_students_notebook_without_force(
@@ -107,16 +114,21 @@ def test_wheel_installed_in_a_fresh_venv_copies_a_course_that_runs(tmp_path: Pat
     assert where.startswith(str(venv)), f"the venv imports ikteach from {where}"
     out = _run([str(venv / "bin" / "ikteach"), "course", "c"], cwd=tmp_path).stdout
     assert "    jupyter lab c/01_start_here.ipynb\n" in out
+    homework = next(line.strip() for line in out.splitlines() if line.strip().startswith("IKTEACH_ASF="))
     course = tmp_path / "c"
     nb = json.loads((course / "01_start_here.ipynb").read_text())
     nb["cells"].append({"cell_type": "code", "metadata": {}, "execution_count": None, "outputs": [],
                         "source": "import ikteach as _ik; print('IKTEACH FROM', _ik.__file__)"})
     (course / "run_check.ipynb").write_text(json.dumps(nb))
-    _run([str(venv / "bin" / "python"), "-m", "nbconvert", "--to", "notebook", "--execute",
-          "--ExecutePreprocessor.timeout=300", "--output", "executed", "run_check.ipynb"], cwd=course)
+    # The printed homework command, pasted where `ikteach course` ran, with nbconvert for jupyter lab
+    # (which also starts the kernel in the notebook's folder, c/).
+    run = homework.replace("jupyter lab c/01_start_here.ipynb",
+                           f"{shlex.quote(str(venv / 'bin' / 'python'))} -m nbconvert --to notebook --execute "
+                           "--ExecutePreprocessor.timeout=300 --output executed c/run_check.ipynb")
+    _run(["bash", "-c", f"cd {shlex.quote(str(tmp_path))} && {run}"])
     done = json.loads((course / "executed.ipynb").read_text())
     outputs = [o for c in done["cells"] if c["cell_type"] == "code" for o in c["outputs"]]
     assert not [o for o in outputs if o["output_type"] == "error"]
     text = "".join("".join(o.get("text", "")) for o in outputs)
-    assert "CourseSetup(humanoid.asf + humanoid_walk.amc" in text
+    assert "CourseSetup(nycu_skeleton.asf + nycu_IK.amc, scale 0.4" in text
     assert f"IKTEACH FROM {venv}" in text, "the notebook's kernel did not use the installed wheel"

@@ -2,8 +2,9 @@
 
 The notebooks ship inside the package (``ikteach/course/notebooks``, the repository's
 ``notebooks/`` folder at build time). :func:`copy_course` copies them, the bundled skeleton and
-motion, and optionally the class's own files, into a folder of the student's, and returns the
-command that opens the first notebook there.
+motion, the course homework's files (shipped in ``ikteach/data/homework``) and optionally the
+class's own files into a folder of the student's, and returns the commands that open the first
+notebook there: on the bundled skeleton, and on the homework files.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ from pathlib import Path
 
 from ..errors import IKFileError, InputError
 from ..io.bundled import default_paths
+from .homework import HOMEWORK_SCALE, homework_paths
 
 __all__ = ["CourseCopy", "copy_course", "course_notebooks"]
 
@@ -38,13 +40,16 @@ def course_notebooks() -> list[Path]:
 
 @dataclass(frozen=True)
 class CourseCopy:
-    """What :func:`copy_course` wrote: the folder, the notebooks, the data files, the command."""
+    """What :func:`copy_course` wrote: the folder, the notebooks, the data files, the command
+    (with ``env``, the class's files when given) and the command on the homework files (``None``
+    when this installation carries none)."""
 
     folder: Path
     notebooks: tuple[Path, ...]
     data: tuple[Path, ...]
     command: str
     env: tuple[tuple[str, str], ...]
+    homework_command: str | None
 
 
 def _shell_path(path: Path, shown: str) -> str:
@@ -91,6 +96,26 @@ def copy_course(folder: str | Path, asf: str | None = None, amc: str | None = No
     (dest / "data").mkdir(parents=True, exist_ok=True)
     copied = [Path(shutil.copy2(nb, dest / nb.name)) for nb in notebooks]
     data = [Path(shutil.copy2(p, dest / "data" / Path(p).name)) for p in default_paths()]
+    homework, hw_env = _copy_homework(dest, shown)
     extra, env = _copy_class_files(dest, shown, asf, amc, scale)
-    words = [f"{k}={v}" for k, v in env] + ["jupyter", "lab", _shell_path(dest / FIRST_NOTEBOOK, shown)]
-    return CourseCopy(dest.resolve(), tuple(copied), tuple(data + extra), " ".join(words), tuple(env))
+    first = _shell_path(dest / FIRST_NOTEBOOK, shown)
+    command = " ".join([f"{k}={v}" for k, v in env] + ["jupyter", "lab", first])
+    hw_command = " ".join([f"{k}={v}" for k, v in hw_env] + ["jupyter", "lab", first]) if hw_env else None
+    return CourseCopy(dest.resolve(), tuple(p.resolve() for p in copied),
+                      tuple(p.resolve() for p in data + homework + extra), command, tuple(env), hw_command)
+
+
+def _copy_homework(dest: Path, shown: str) -> tuple[list[Path], list[tuple[str, str]]]:
+    """The homework's files (and their README: source and acknowledgement) into
+    ``dest/data/homework``; the variables of the homework command (empty if none is installed)."""
+    asf, amc = homework_paths()
+    if not (asf.is_file() and amc.is_file()):
+        return [], []
+    folder = dest / "data" / "homework"
+    folder.mkdir(exist_ok=True)
+    sources = [asf, amc] + [p for p in [asf.parent / "README.md"] if p.is_file()]
+    copied = [Path(shutil.copy2(p, folder / p.name)) for p in sources]
+    where = os.path.join(shown, "data", "homework")
+    env = [("IKTEACH_ASF", _shell_path(copied[0], where)), ("IKTEACH_AMC", _shell_path(copied[1], where)),
+           ("IKTEACH_SCALE", f"{HOMEWORK_SCALE:g}")]
+    return copied, env
