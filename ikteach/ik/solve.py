@@ -42,8 +42,8 @@ def iterate(problem: IKProblem, step: Step, stop: StopRule, record_poses: bool =
     kin, tl, gap, beyond = problem.kinematics, problem.target.reshape(-1).tolist(), float(problem.gap), \
         bool(problem.beyond)
     bounds = (problem.chain.lower.tolist(), problem.chain.upper.tolist()) if problem.limits else None
-    q = problem.q0.tolist()
-    x, J = kin.point_rows(q, jac=step.needs_jacobian)
+    q, jac = problem.q0.tolist(), step.needs_jacobian
+    x, J = kin.point_rows(q, jac=jac)
     e = [a - b for a, b in zip(tl, x, strict=True)]
     err = math.hypot(*e)
     trace = Trace(q, err, x, n_eff=problem.chain.n_effectors, steps=line_search,
@@ -59,7 +59,7 @@ def iterate(problem: IKProblem, step: Step, stop: StopRule, record_poses: bool =
             why = stuck(beyond, held(q, bounds), err, err0)
             return why, halt.message if why == "stalled" else "", it, trace
         it += 1
-        x, J = kin.point_rows(q, jac=step.needs_jacobian)
+        x, J = kin.point_rows(q, jac=jac)
         e = [a - b for a, b in zip(tl, x, strict=True)]
         err = math.hypot(*e)
         trace.record(q, err, moved, x, s)
@@ -132,6 +132,8 @@ def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain:
                       search=Armijo(armijo, shrink, min_step) if line_search else None, params=params)
     stop = stop_rule(tol, max_iter, stall_tol, patience, window, progress_tol)
     reason, message, it, trace = iterate(problem, mover, stop, record_poses, bool(line_search))
-    best = Pose(sk, problem.kinematics.full_theta(trace.best_q))
+    theta = problem.theta.copy()  # the start pose with the chain DOF of the best pose found
+    theta[problem.chain.dof] = trace.best_q
+    best = Pose(sk, theta)
     return IKResult(best, reason == "converged", reason, it, float(trace.best_err), trace.history(), problem.target,
                     problem.chain, mover.name, time.perf_counter() - t0, message or REASONS[reason])

@@ -113,18 +113,20 @@ class JacobianStep:
                                                             + e_rule[2] * e_rule[2], **self.params)))
         if dq is None:
             dq = self.delta(J, e_rule, q)
-        elif not math.isfinite(math.hypot(*dq)):
-            raise Halt("numerical", "the solver returned NaN or inf")
         if self.plain:  # θ ← θ + step · Δθ
+            size = math.hypot(*dq)
+            if not math.isfinite(size):
+                raise Halt("numerical", "the solver returned NaN or inf")
             s = self.step
             q_new = [a + b for a, b in zip(q, dq, strict=True)] if s == 1.0 else [a + s * b for a, b in
                                                                                   zip(q, dq, strict=True)]
-            return q_new, abs(s) * math.hypot(*dq), s
+            return q_new, abs(s) * size, s
         return self.sized(q, e, err, J, dq)
 
     def sized(self, q: list[float], e: list[float], err: float, J: Rows, dq: list[float]
               ) -> tuple[list[float], float, float]:
         """``θ ← clip(θ + s Δθ)`` with ``s`` clamped by ``clamp_angle`` and/or found by the line search."""
+        _finite(dq)
         s = self.step
         if self.clamp_angle is not None and s * max(map(abs, dq)) > self.clamp_angle:
             s *= self.clamp_angle / (s * max(map(abs, dq)))
@@ -147,7 +149,7 @@ class JacobianStep:
             raise Halt("singular", str(exc)) from None
         if out.shape != (len(q),):
             raise ParameterError(f"the solver returned Δθ of shape {out.shape}; expected {(len(q),)}")
-        return _finite(out.tolist())
+        return out.tolist()  # type: ignore[no-any-return]  # numpy stubs: tolist() of a float64 array is Any
 
     def backtrack(self, q: list[float], e: list[float], err: float, J: Rows, dq: list[float], s: float) -> float:
         """The step ``s' ≤ s`` the Armijo search accepts along ``Δθ`` (slope ``g = −eᵀ J Δθ / |e|``)."""
