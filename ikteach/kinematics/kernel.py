@@ -221,7 +221,10 @@ class ChainKinematics:
     def full_theta(self, q: ArrayLike) -> NDArray[np.float64]:
         """``theta`` with the chain DOF replaced by ``q`` (``(…, sk.n_dof)``)."""
         qa = np.asarray(q, dtype=float)
-        th = np.broadcast_to(self.theta, qa.shape[:-1] + self.theta.shape).copy()
+        if qa.ndim == 1:  # one pose: the common case, a plain copy
+            th = self.theta.copy()
+        else:
+            th = np.broadcast_to(self.theta, qa.shape[:-1] + self.theta.shape).copy()
         th[..., self.chain.dof] = qa
         return th
 
