@@ -10,11 +10,12 @@
  *
  * 2. Display maths wider than the column. MathJax 3 does not break lines, and the theme lets a
  *    wide formula scroll sideways (on a phone most of it is out of sight). Each display formula
- *    that does not fit is typeset smaller until it does (down to MIN_SCALE of the text size;
- *    below that it scrolls), again whenever the window changes size.
+ *    that does not fit is typeset smaller until it does, but not below MIN_FONT_PX (the smallest
+ *    text the site shows, as in its figures); a formula wider than that still scrolls. Again
+ *    whenever the window changes size.
  */
 (() => {
-  const MIN_SCALE = 0.6;
+  const MIN_FONT_PX = 10.5;
 
   const forwardToggles = () => {
     for (const kind of ["primary", "secondary"]) {
@@ -40,7 +41,8 @@
       box.style.fontSize = base;
       const scale = box.clientWidth / box.scrollWidth;
       if (scale < 1) {
-        const percent = Math.max(MIN_SCALE, scale * 0.98) * basePercent;
+        const parentPx = parseFloat(getComputedStyle(box.parentElement).fontSize) || 16;
+        const percent = Math.max(100 * MIN_FONT_PX / parentPx, scale * 0.98 * basePercent);
         box.style.fontSize = `${percent.toFixed(1)}%`;
       }
     }
