@@ -208,3 +208,16 @@ def test_save_then_load_gives_the_same_numbers(amc: str, tmp_path: Path) -> None
     np.testing.assert_array_equal(m2.frames, motion.frames)
     np.testing.assert_array_equal(m2.frame_numbers, motion.frame_numbers)
     assert all("units length" in str(w.message) for w in rec)  # only PyAsfAmc's 'length m', written back as it was
+
+
+@pytest.mark.parametrize("amc", sorted(CORPUS))
+def test_asf_amc_to_bvh_and_back_keeps_every_joint_in_every_frame(amc: str, tmp_path: Path) -> None:
+    sk, motion, _ = _load(amc)
+    ikteach.save_bvh(tmp_path / "out.bvh", sk, motion)
+    skb, mb = ikteach.load_bvh(tmp_path / "out.bvh")
+    assert set(skb.names) == set(sk.names) and mb.n_frames == motion.n_frames
+    fa, fb = ikteach.forward_kinematics(sk, motion), ikteach.forward_kinematics(skb, mb)
+    idx = [skb.index(n) for n in sk.names]
+    size = _size(sk)
+    assert np.abs(fa.start - fb.start[:, idx]).max() <= 1e-9 * size
+    assert np.abs(fa.end - fb.end[:, idx]).max() <= 1e-9 * size

@@ -11,10 +11,13 @@ previous frame's value and an :class:`~ikteach.errors.IKFileWarning` names the f
 line and the bones (``strict=True`` makes it an :class:`~ikteach.errors.IKFileError`); without
 that keyword it stays at its rest value 0.
 
-The reader streams: lines are read one at a time and converted a chunk at a time (a few
-thousand lines) straight into a float array sized by a first, byte-level count of the frame
-lines, so memory stays near twice the motion itself (the array, and the copy the
-:class:`~ikteach.model.skeleton.Motion` keeps) and time is linear in the file.
+The reader streams, in blocks of lines: runs of frames laid out like the first frame go through
+the fast path (:mod:`ikteach.io.amc_fast`, whole-list operations), any other line through the
+careful path, one line at a time, its values converted a chunk at a time (a few thousand lines).
+Both write straight into one float array, allocated at its final size from a byte count of the
+line ends and the first frame's number of lines (grown by half if that was wrong), and handed to
+the :class:`~ikteach.model.skeleton.Motion` as it is: memory is the motion plus a constant, time
+linear in the file.
 """
 
 from __future__ import annotations
