@@ -23,6 +23,7 @@ import argparse
 import csv
 import json
 import sys
+import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -30,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from .errors import FrameIndexError, IKFileError, IKTeachError, InputError
+from .errors import FrameIndexError, IKFileError, IKFileWarning, IKTeachError, InputError
 from .io.amc import load_amc
 from .io.asf import load_asf
 from .io.bundled import default_paths, load_default
@@ -537,7 +538,23 @@ def _version() -> str:
     return __version__
 
 
+def _show_warning(message: Warning | str, category: type[Warning], filename: str, lineno: int,
+                  file: Any = None, line: str | None = None) -> None:
+    """A file warning as one line, ``ikteach: warning: FILE:LINE: what was assumed`` (others as usual)."""
+    if issubclass(category, IKFileWarning):
+        print(f"ikteach: warning: {message}", file=sys.stderr)
+    else:
+        sys.stderr.write(warnings.formatwarning(message, category, filename, lineno, line))
+
+
 def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line (file warnings printed as ``ikteach: warning: …`` lines)."""
+    with warnings.catch_warnings():
+        warnings.showwarning = _show_warning
+        return _main(argv)
+
+
+def _main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; returns the exit status (0 ok, 2 for a user error)."""
     parser = build_parser()
     try:

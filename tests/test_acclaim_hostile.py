@@ -531,3 +531,14 @@ def test_mutated_files_of_every_writer_only_ever_raise_ikfileerror(
         except ikteach.IKFileError as exc:
             assert str(exc).startswith(str(path)) and exc.problem
             assert exc.line is None or exc.line >= 1
+
+
+def test_cli_prints_file_warnings_as_one_line_each(tmp_path: Path, capsys) -> None:
+    lines = _asf()
+    k = at(lines, "mass")
+    p = tmp_path / "units.asf"
+    p.write_bytes(text(sub(lines, k, "  mass kg")))
+    assert cli.main(["info", str(p)]) == 0
+    out, err = capsys.readouterr()
+    assert f"ikteach: warning: {p}:{k + 1}: units mass 'kg' is a word" in err.splitlines()[0]
+    assert "Traceback" not in err and "warnings.warn" not in err and out.startswith("file:")
