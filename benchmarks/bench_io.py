@@ -77,6 +77,7 @@ def make_amc(path: Path, frames: int) -> Path:
 @dataclass(frozen=True)
 class Run:
     seconds: float
+    cpu: float  # user + system seconds of the child: what the code costs, whatever else the machine runs
     peak_mib: float
     ok: bool
     note: str
@@ -95,7 +96,20 @@ CODE = {
 
 PEAK = ("import atexit, resource, sys\n"
         "atexit.register(lambda: sys.stderr.write("
-        "f'\\nPEAK_KIB {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss}\\n'))\n")
+        "f'\\nPEAK_KIB {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss} '"
+        "f'{resource.getrusage(resource.RUSAGE_SELF).ru_utime + resource.getrusage(resource.RUSAGE_SELF).ru_stime}"
+        "\\n'))\n")
+
+
+def _vm_hwm(pid: int) -> float:
+    """Peak resident memory (MiB) of a running process, from ``/proc/PID/status`` (``nan`` if unknown)."""
+    try:
+        for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+            if line.startswith("VmHWM:"):
+                return int(line.split()[1]) / 1024.0
+    except OSError:
+        pass
+    return float("nan")
 
 
 def measure(code: str, mem_gib: float, timeout: float) -> Run:
@@ -109,79 +123,111 @@ def measure(code: str, mem_gib: float, timeout: float) -> Run:
     t0 = time.perf_counter()
     p = subprocess.Popen([sys.executable, "-c", PEAK + code], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                          preexec_fn=cap, env={**os.environ, "PYTHONPATH": str(REPO)})
-    note = ""
+    note, hwm = "", float("nan")
     try:
         _, raw = p.communicate(timeout=timeout)
     except subprocess.TimeoutExpired:
+        hwm = _vm_hwm(p.pid)  # its peak so far, read before it is stopped
         p.kill()
         _, raw = p.communicate()
         note = f"killed after {timeout:.0f} s"
     dt = time.perf_counter() - t0
     err = raw.decode(errors="replace")
-    peaks = [ln.split()[1] for ln in err.splitlines() if ln.startswith("PEAK_KIB ")]
-    peak = int(peaks[-1]) / 1024.0 if peaks else float("nan")
+    peaks = [ln.split()[1:] for ln in err.splitlines() if ln.startswith("PEAK_KIB ")]
+    peak = int(peaks[-1][0]) / 1024.0 if peaks else (hwm if note else float("nan"))
+    cpu = float(peaks[-1][1]) if peaks else float("nan")
     ok = p.returncode == 0 and not note
     if not ok and not note:
         lines = [ln for ln in err.splitlines() if ln.strip() and not ln.startswith("PEAK_KIB")]
         note = "MemoryError" if "MemoryError" in err else (lines[-1][:80] if lines else f"exit {p.returncode}")
-    return Run(dt, peak, ok, note)
+    return Run(dt, cpu, peak, ok, note)
 
 
-def main() -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def _args() -> argparse.Namespace:
+    ap = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
     ap.add_argument("--frames", type=int, default=1_000_000)
+    ap.add_argument("--small-frames", type=int, default=5_000, help="a second BVH every reader can finish")
     ap.add_argument("--amc-frames", type=int, default=300_000)
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--others-repeat", type=int, default=1, help="runs of bvhio / pybvh (slow)")
     ap.add_argument("--dir", type=Path, default=Path("/tmp/ikteach_bench_io"))
     ap.add_argument("--mem-limit", type=float, default=8.0, help="GiB of address space per child")
     ap.add_argument("--timeout", type=float, default=1200.0, help="seconds per ikteach child")
-    ap.add_argument("--others-timeout", type=float, default=600.0, help="seconds per bvhio / pybvh child")
+    ap.add_argument("--others-timeout", type=float, default=300.0, help="seconds per bvhio / pybvh child")
     ap.add_argument("--only", nargs="*", default=None, help="subset of measurements (names as printed)")
-    args = ap.parse_args()
+    return ap.parse_args()
+
+
+def _files(args: argparse.Namespace) -> dict[str, str]:
     args.dir.mkdir(parents=True, exist_ok=True)
-    bvh = args.dir / f"big_{args.frames}.bvh"
+    out = {}
+    for key, n in (("bvh", args.frames), ("small", args.small_frames)):
+        path = args.dir / f"big_{n}.bvh"
+        if not path.exists():
+            make_bvh(path, n)
+        out[key] = str(path)
+        print(f"BVH {path} ({path.stat().st_size / 2**20:.0f} MiB, {n} frames x 31 joints, 96 channels)")
     amc = args.dir / f"big_{args.amc_frames}.amc"
-    if not bvh.exists():
-        t = time.perf_counter()
-        make_bvh(bvh, args.frames)
-        print(f"generated {bvh} ({bvh.stat().st_size / 2**20:.0f} MiB) in {time.perf_counter() - t:.0f} s")
     asf = make_amc(amc, args.amc_frames) if not amc.exists() else Path(ikteach.default_paths()[0])
-    print(f"BVH {bvh} ({bvh.stat().st_size / 2**20:.0f} MiB, {args.frames} frames x 31 joints, 96 channels)")
     print(f"AMC {amc} ({amc.stat().st_size / 2**20:.0f} MiB, {args.amc_frames} frames, bundled ASF)")
-    names = args.only or list(CODE)
-    results: dict[str, list[Run]] = {}
-    for name in names:
-        mine = name.startswith("ikteach")
-        reps = args.repeat if mine else args.others_repeat
-        code = CODE[name].format(bvh=str(bvh), amc=str(amc), asf=str(asf))
-        results[name] = []
-        for _ in range(reps):
-            r = measure(code, args.mem_limit, args.timeout if mine else args.others_timeout)
-            results[name].append(r)
-            print(f"  {name:24s} {r.seconds:8.1f} s {r.peak_mib:8.0f} MiB {'ok' if r.ok else r.note}", flush=True)
-            if not r.ok:
-                break
-    print(f"\n{'reader':26s} {'median time':>12s} {'peak RSS':>10s}  runs  note")
-    med: dict[str, tuple[float, float]] = {}
+    out.update(amc=str(amc), asf=str(asf))
+    return out
+
+
+def _jobs(files: dict[str, str]) -> list[tuple[str, str]]:
+    """(label, code): every reader on the big BVH, the three BVH readers on the small one, the AMC."""
+    out = []
+    for name, code in CODE.items():
+        out.append((name, code.format(**files)))
+        if name.split()[0] in ("ikteach", "bvhio", "pybvh") and "{bvh!r}" in code and "info" not in name:
+            out.append((f"{name} [small]", code.format(**{**files, "bvh": files["small"]})))
+    return out
+
+
+def _report(results: dict[str, list[Run]], frames: int) -> None:
+    print(f"\n{'reader':34s} {'wall (median)':>13s} {'cpu (median)':>13s} {'peak RSS':>10s}  runs  note")
+    med: dict[str, Run] = {}
     for name, runs in results.items():
         ok = [r for r in runs if r.ok]
         if ok:
-            med[name] = (statistics.median(r.seconds for r in ok), statistics.median(r.peak_mib for r in ok))
-            print(f"{name:26s} {med[name][0]:10.1f} s {med[name][1]:8.0f} MiB  {len(ok):4d}")
+            med[name] = Run(statistics.median(r.seconds for r in ok), statistics.median(r.cpu for r in ok),
+                            statistics.median(r.peak_mib for r in ok), True, "")
+            r, note = med[name], ""
         else:
-            r = runs[-1]
-            print(f"{name:26s} {'> ' if 'killed' in r.note else ''}{r.seconds:8.1f} s {r.peak_mib:8.0f} MiB     0  "
-                  f"{r.note}")
-    if "ikteach load_bvh" in med and "ikteach info (BVH)" in med:
-        (tl, ml), (ti, mi) = med["ikteach load_bvh"], med["ikteach info (BVH)"]
-        print(f"\ninfo / load_bvh time: {ti / tl:.2f}x (target <= 1.5x); info peak {mi / 1024:.2f} GiB "
-              f"(target < 2 GiB); load peak / frames array: {ml / (args.frames * 96 * 8 / 2**20):.2f}x")
-    for other in ("bvhio readAsHierarchy", "pybvh read_bvh_file"):
-        if other in med and "ikteach load_bvh" in med:
-            t, m = med[other]
-            print(f"{other} / ikteach load_bvh: time {t / med['ikteach load_bvh'][0]:.1f}x, "
-                  f"peak {m / med['ikteach load_bvh'][1]:.1f}x")
+            r, note = runs[-1], runs[-1].note
+        more = "> " if "killed" in note else "  "
+        print(f"{name:34s} {more}{r.seconds:9.1f} s {r.cpu:11.1f} s {r.peak_mib:6.0f} MiB  {len(ok):4d}  {note}")
+    load, info = med.get("ikteach load_bvh"), med.get("ikteach info (BVH)")
+    if load and info:
+        print(f"\ninfo / load_bvh: wall {info.seconds / load.seconds:.2f}x, cpu {info.cpu / load.cpu:.2f}x "
+              f"(target <= 1.5x); info peak {info.peak_mib / 1024:.2f} GiB (target < 2 GiB); "
+              f"load peak / frames array {load.peak_mib / (frames * 96 * 8 / 2**20):.2f}x")
+    for tag in ("", " [small]"):
+        mine = med.get(f"ikteach load_bvh{tag}")
+        for other in ("bvhio readAsHierarchy", "pybvh read_bvh_file"):
+            o = med.get(other + tag)
+            if mine and o:
+                print(f"{other}{tag} / ikteach load_bvh{tag}: wall {o.seconds / mine.seconds:.1f}x, "
+                      f"cpu {o.cpu / mine.cpu:.1f}x, peak {o.peak_mib / mine.peak_mib:.1f}x")
+
+
+def main() -> int:
+    args = _args()
+    files = _files(args)
+    results: dict[str, list[Run]] = {}
+    for name, code in _jobs(files):
+        if args.only and name not in args.only:
+            continue
+        mine = name.startswith("ikteach")
+        results[name] = []
+        for _ in range(args.repeat if mine else args.others_repeat):
+            r = measure(code, args.mem_limit, args.timeout if mine else args.others_timeout)
+            results[name].append(r)
+            print(f"  {name:34s} {r.seconds:8.1f} s wall {r.cpu:8.1f} s cpu {r.peak_mib:8.0f} MiB "
+                  f"{'ok' if r.ok else r.note}", flush=True)
+            if not r.ok:
+                break
+    _report(results, args.frames)
     return 0
 
 
