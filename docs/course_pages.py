@@ -8,7 +8,7 @@ Both are written from the code at every build, so they cannot go stale:
   markdown line above that call that names an exercise ("## Exercise 4a · …",
   "**Exercise 6.1 — …**");
 * its reference solution is the function of ``ikteach.course.exercises.solutions*`` that the
-  checker accepts (tried by name first, then every other one).
+  checker accepts (by name, by module, by shared words, then any: :func:`solution_for`).
 
 ``docs/conf.py`` calls :func:`write_pages`; ``docs/exercises.md`` and ``docs/teacher/solutions.md``
 include the generated Markdown.
@@ -84,14 +84,21 @@ def _accepted(check: Callable[..., Any], candidate: Callable[..., Any]) -> bool:
         return False
 
 
-def solution_for(name: str, check: Callable[..., Any], pool: list[Callable[..., Any]]) -> Callable[..., Any] | None:
-    """The reference solution ``check`` accepts: same name without ``check_`` (or containing it)
-    first, then any function of the pool."""
+def solution_for(name: str, check: Callable[..., Any], pool: list[Callable[..., Any]],
+                 module: str = "") -> Callable[..., Any] | None:
+    """The reference solution ``check`` accepts, tried in this order: the same name without
+    ``check_``; functions of the solutions module named after the checker's module
+    (``exercises.homework`` → ``solutions_homework``); functions sharing a word of the name
+    (``check_homework_pinv`` → ``pinv_tol``); then the rest."""
     stem = name.removeprefix("check_")
-    named = [f for f in pool if f.__name__ == stem] + [
-        f for f in pool if f.__name__ != stem and (stem in f.__name__ or f.__name__ in stem)]
-    others = [f for f in pool if f not in named]
-    return next((fn for fn in named + others if _accepted(check, fn)), None)
+    words = set(stem.split("_"))
+    suffix = module.rsplit(".", 1)[-1]
+
+    def rank(fn: Callable[..., Any]) -> tuple[int, int, int]:
+        same_module = fn.__module__.endswith(f"solutions_{suffix}")
+        return (fn.__name__ != stem, not same_module, -len(words & set(fn.__name__.split("_"))))
+
+    return next((fn for fn in sorted(pool, key=rank) if _accepted(check, fn)), None)
 
 
 Use = tuple[str, str | None, str | None, int]
@@ -126,7 +133,7 @@ def exercises(notebooks: list[Path]) -> list[Exercise]:
     rows = []
     for name, module, fn in checkers():
         nb, nb_title, title, index = uses.get(name, (None, None, None, 0))
-        ex = Exercise(name, module, _first_paragraph(fn), nb, nb_title, title, solution_for(name, fn, pool))
+        ex = Exercise(name, module, _first_paragraph(fn), nb, nb_title, title, solution_for(name, fn, pool, module))
         rows.append(((order.get(nb or "", len(order)), index, name), ex))
     return [ex for _, ex in sorted(rows, key=lambda r: r[0])]
 

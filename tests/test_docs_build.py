@@ -86,6 +86,11 @@ def test_teachers_build_shows_every_reference_solution(teacher_site: Path) -> No
     page = _text(teacher_site / "teacher" / "solutions.html")
     missing = [e.checker for e in rows if e.solution is None]
     assert not missing, f"no reference solution passes {missing}"
+    own = {f.__module__ for f in course_pages.solutions()}
+    for e in rows:  # a checker module with a solutions module of its own name takes its answer from there
+        mine = f"ikteach.course.exercises.solutions_{e.module.rsplit('.', 1)[-1]}"
+        if mine in own:
+            assert e.solution.__module__ == mine, f"{e.checker}: shown with {e.solution.__module__}"
     for e in rows:
         assert e.checker in page
         body = inspect.getsource(e.solution).rstrip().splitlines()[-1].strip()
