@@ -22,7 +22,8 @@ def stretched_jacobian(eps: float = 1e-4) -> np.ndarray:
     rng = np.random.default_rng(11)
     U, _ = np.linalg.qr(rng.normal(size=(3, 3)))
     V, _ = np.linalg.qr(rng.normal(size=(5, 5)))
-    return (U * np.array([2.0, 0.7, eps])) @ V[:3]
+    J: np.ndarray = (U * np.array([2.0, 0.7, eps])) @ V[:3]
+    return J
 
 
 def check_dls(fn: Callable[..., Any], quiet: bool = False) -> Check:

@@ -52,7 +52,8 @@ def blend_weights(n_frames: int, start: int, stop: int, ramp: int) -> Array:
     up = np.clip((f - start) / ramp, 0, 1)
     down = np.clip((stop - f) / ramp, 0, 1)
     u = np.minimum(up, down)
-    return u * u * (3 - 2 * u)
+    w: NDArray[np.float64] = u * u * (3 - 2 * u)
+    return w
 
 
 # notebook 9 ---------------------------------------------------------------------------------------

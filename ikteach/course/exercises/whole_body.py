@@ -31,7 +31,7 @@ def check_nullspace_step(fn: Callable[..., Any], quiet: bool = False) -> Check:
                 raise Hint("J⁺J φ is the part of φ that DOES move the end point; the null-space part is (I − J⁺J) φ")
             if close(got, P @ e, rtol=1e-6):
                 raise Hint("φ has no effect in your step: add the projected secondary goal (I − J⁺J) φ")
-            if np.linalg.norm(J @ got - e) > 1e-6 * max(1.0, np.linalg.norm(e)):
+            if np.linalg.norm(J @ got - e) > 1e-6 * max(1.0, float(np.linalg.norm(e))):
                 raise Hint(f"J Δθ should equal e exactly (the secondary goal must not disturb the primary one); "
                            f"yours misses by {np.linalg.norm(J @ got - e):.3g}")
             raise Hint("your Δθ reaches the target but differs from J⁺e + (I − J⁺J)φ by "
