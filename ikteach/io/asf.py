@@ -22,12 +22,11 @@ import math
 import warnings
 from collections.abc import Callable
 from pathlib import Path
-from typing import cast
 
 from ..errors import IKFileError, IKFileWarning, IKTeachError, ParameterError
 from ..model.skeleton import ROT_DOFS, Bone, Skeleton
 from .asf_link import link
-from .asf_records import AsfBoneRecord, AsfFile, AsfHierarchyLine, AsfRoot, AsfSection, AsfUnits
+from .asf_records import AsfBoneRecord, AsfFile, AsfHierarchyLine, AsfUnits
 from .asf_sections import (
     parse_bonedata,
     parse_documentation,
@@ -40,37 +39,34 @@ from .asf_tokens import sections
 from .text import read_lines
 
 
-def _parse_section(path: Path, sec: AsfSection) -> object:
-    """The record of one section (the parser for its keyword)."""
-    parsers: dict[str, Callable[[Path, AsfSection], object]] = {
-        ":version": parse_value, ":name": parse_value, ":units": parse_units, ":root": parse_root,
-        ":bonedata": parse_bonedata, ":hierarchy": parse_hierarchy}
-    return parsers[sec.key](path, sec)
-
-
 def parse_asf(path: Path, lines: list[str]) -> AsfFile:
     """The records of an ASF file's text: the tokenizer, then one parser per section, in file
     order (so the first problem in the file is the one reported)."""
-    found: dict[str, object] = {}
+    version: str | None = None
+    name, units, root = path.stem, AsfUnits(), None
+    bones: tuple[AsfBoneRecord, ...] = ()
+    hierarchy: tuple[AsfHierarchyLine, ...] | None = None
     docs: list[str] = []
     for sec in sections(path, lines):
-        if sec.key == ":documentation":
+        if sec.key == ":version":
+            version = parse_value(path, sec)
+        elif sec.key == ":name":
+            name = parse_value(path, sec) or path.stem
+        elif sec.key == ":units":
+            units = parse_units(path, sec)
+        elif sec.key == ":documentation":
             docs += parse_documentation(sec)
+        elif sec.key == ":root":
+            root = parse_root(path, sec)
+        elif sec.key == ":bonedata":
+            bones = parse_bonedata(path, sec)
         else:
-            found[sec.key] = _parse_section(path, sec)
-    if ":root" not in found:
+            hierarchy = parse_hierarchy(path, sec)
+    if root is None:
         raise IKFileError(path, None, "no :root section")
-    if ":hierarchy" not in found:
+    if hierarchy is None:
         raise IKFileError(path, None, "no :hierarchy (or it is empty)")
-    return AsfFile(
-        name=str(found.get(":name") or path.stem),
-        version=str(found[":version"]) if ":version" in found else None,
-        units=cast(AsfUnits, found.get(":units", AsfUnits())),
-        documentation=tuple(docs),
-        root=cast(AsfRoot, found[":root"]),
-        bones=cast(tuple[AsfBoneRecord, ...], found.get(":bonedata", ())),
-        hierarchy=cast(tuple[AsfHierarchyLine, ...], found[":hierarchy"]),
-    )
+    return AsfFile(name, version, units, tuple(docs), root, bones, hierarchy)
 
 
 def load_asf(path: str | Path, scale: float = 1.0) -> Skeleton:
