@@ -64,9 +64,12 @@ def make_big_amc(src: Path, out: Path, n_frames: int) -> Path:
 
 def run_once(tree: Path, amc: Path) -> dict[str, float]:
     env = dict(os.environ, PYTHONPATH=str(tree))
+    # run outside the repository: `python -c` puts the current folder first on sys.path
     out = subprocess.run([sys.executable, "-c", CHILD, str(ASF), str(amc)], env=env, check=True,
-                         capture_output=True, text=True).stdout
-    return dict(json.loads(out))
+                         capture_output=True, text=True, cwd=tempfile.gettempdir()).stdout
+    got = dict(json.loads(out))
+    assert Path(got["file"]).resolve().is_relative_to(tree.resolve()), f"imported {got['file']}, not {tree}"
+    return got
 
 
 def main() -> None:
