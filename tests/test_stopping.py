@@ -47,8 +47,8 @@ def test_after_step_on_arrays_equals_after_step_on_floats(rule, limits, it) -> N
     c = _cases(4000)
     lo, hi = np.full(4, -1.0), np.full(4, 0.5)
     held = S.at_limit_many(c["q"], lo, hi) if limits else np.zeros(len(c["err"]), dtype=bool)
-    many = rule.after_step_many(c["err"], it, c["ago"], c["gap"], c["beyond"], c["since"], c["moved"],
-                                np.linalg.norm(c["q"], axis=1), held, c["err0"])
+    many = rule.after_step_many(c["err"], it, c["ago"], c["gap"], c["beyond"], c["since"], c["moved"], c["q"],
+                                held, c["err0"])
     for i in range(len(many)):
         one = rule.after_step(float(c["err"][i]), it, float(c["ago"][i]), float(c["gap"][i]), bool(c["beyond"][i]),
                               int(c["since"][i]), float(c["moved"][i]), c["q"][i].tolist(),

@@ -84,55 +84,67 @@ class BatchResult:
 
 
 class _BatchTrace:
-    """The batch's record, one entry per target: the current and best poses and errors, the
-    iterations since a new best, the last ``window + 1`` errors (all active targets are at the
-    same iteration ``k``), the reasons of the finished ones."""
+    """The batch's record. For the targets still iterating (all at the same iteration ``k``), kept
+    compact: their rows ``act``, poses, best poses and errors, start errors, iterations since a
+    new best, the last ``window + 1`` errors, reach gaps and targets; for every target, the
+    outputs: pose, error, iterations and reason (written when it finishes)."""
 
-    def __init__(self, Q: Array, err: Array, window: int) -> None:
+    def __init__(self, Q: Array, err: Array, gap: Array, beyond: NDArray[np.bool_], Tf: Array, window: int) -> None:
         N = len(err)
-        self.Q, self.best_q = Q, Q.copy()
-        self.err0, self.best = err.copy(), err.copy()
-        self.since = np.zeros(N, dtype=np.int64)
+        self.theta, self.error = Q.copy(), err.copy()
         self.iters = np.zeros(N, dtype=np.int64)
         self.reason = np.full(N, GO_ON, dtype="<U11")
+        self.act = np.arange(N)
+        self.Q, self.best_q, self.best, self.err0 = Q, Q.copy(), err.copy(), err.copy()
+        self.since = np.zeros(N, dtype=np.int64)
+        self.gap, self.beyond, self.Tf = np.array(gap), np.array(beyond), Tf
         self.window = window
         self.ring = np.full((window + 1, N), np.inf)
         self.ring[0] = err
+        self.it = 0
 
-    def record(self, act: NDArray[np.intp], it: int, Q: Array, err: Array) -> Array:
-        """Iteration ``it`` reached ``Q`` with ``err`` (rows ``act``); returns ``|e_{k−window}|``."""
-        self.Q[act] = Q
-        self.iters[act] += 1
-        better = improves_many(err, self.best[act])  # NaN is never better
-        self.best[act[better]] = err[better]
-        self.best_q[act[better]] = Q[better]
-        self.since[act] = np.where(better, 0, self.since[act] + 1)
-        self.ring[it % (self.window + 1), act] = err
-        if it < self.window:
-            return np.full(len(act), np.inf)
-        return np.asarray(self.ring[(it - self.window) % (self.window + 1), act])
+    def record(self, Q: Array, err: Array) -> Array:
+        """The next iteration reached ``Q`` with ``err`` (every active row); returns ``|e_{k−window}|``."""
+        self.it += 1
+        self.Q = Q
+        better = improves_many(err, self.best)  # NaN is never better
+        self.best[better] = err[better]
+        self.best_q[better] = Q[better]
+        self.since = np.where(better, 0, self.since + 1)
+        self.ring[self.it % (self.window + 1)] = err
+        if self.it < self.window:
+            return np.full(len(err), np.inf)
+        return np.asarray(self.ring[(self.it - self.window) % (self.window + 1)])
 
-    def finish(self, act: NDArray[np.intp], why: NDArray[np.str_], err: Array) -> NDArray[np.bool_]:
-        """Note the reasons of the rows that stop (``why != ""``); a converged row keeps its last pose."""
+    def finish(self, why: NDArray[np.str_], err: Array) -> NDArray[np.bool_] | None:
+        """Write out the rows that stop (``why != ""``; a converged row keeps its last pose) and drop
+        them from the active ones; returns which active rows stay (``None``: all of them)."""
         done = why != GO_ON
-        rows = act[done]
-        self.reason[rows] = why[done]
-        conv = rows[why[done] == "converged"]
-        self.best_q[conv] = self.Q[conv]
-        self.best[conv] = err[done][why[done] == "converged"]
-        return np.asarray(~done)
+        if not done.any():
+            return None
+        conv = why == "converged"
+        self.best_q[conv], self.best[conv] = self.Q[conv], err[conv]
+        rows = self.act[done]
+        self.reason[rows], self.iters[rows] = why[done], self.it
+        self.theta[rows], self.error[rows] = self.best_q[done], self.best[done]
+        keep = ~done
+        self.act, self.Q, self.best_q, self.best = self.act[keep], self.Q[keep], self.best_q[keep], self.best[keep]
+        self.err0, self.since, self.gap = self.err0[keep], self.since[keep], self.gap[keep]
+        self.beyond, self.Tf, self.ring = self.beyond[keep], self.Tf[keep], self.ring[:, keep]
+        return np.asarray(keep)
 
 
-def damped_steps(rule: Rule, params: dict[str, object], J: Array, e: Array, e2: Array) -> tuple[Array, Reasons]:
+def damped_steps(rule: Rule, params: dict[str, object], J: Array, e: Array, e2: Array) -> tuple[Array, Reasons | None]:
     """``Δθ_n = J_nᵀ (J_n J_nᵀ + d_n I)⁻¹ e_n`` for every row, ``d_n`` the rule's damping of
-    ``|e_n|² = e2``; and per row why no step can be taken: ``singular`` (``J_n J_nᵀ + d_n I``
-    exactly singular, possible only with ``d_n = 0``), ``numerical`` (``Δθ_n`` not finite), or
-    :data:`~ikteach.ik.stopping.GO_ON` -- the same reasons as :class:`ikteach.ik.step.JacobianStep`."""
+    ``|e_n|² = e2``; and, when some row cannot step (else ``None``), per row why: ``singular``
+    (``J_n J_nᵀ + d_n I`` exactly singular, possible only with ``d_n = 0``), ``numerical``
+    (``Δθ_n`` not finite) or :data:`~ikteach.ik.stopping.GO_ON` -- the reasons of
+    :class:`ikteach.ik.step.JacobianStep`."""
     assert rule.damping is not None
     d = np.broadcast_to(np.asarray(rule.damping(e2, **params), dtype=float), e2.shape)
     A = np.matmul(J, J.transpose(0, 2, 1))
     A += d[:, None, None] * np.eye(A.shape[1])
-    why = np.full(len(e), GO_ON, dtype="<U11")
+    singular = np.zeros(len(e), dtype=bool)
     try:
         y = np.linalg.solve(A, e[:, :, None])
     except np.linalg.LinAlgError:  # some row exactly singular: solve row by row
@@ -141,9 +153,11 @@ def damped_steps(rule: Rule, params: dict[str, object], J: Array, e: Array, e2: 
             try:
                 y[n] = np.linalg.solve(A[n], e[n][:, None])
             except np.linalg.LinAlgError:
-                why[n] = "singular"
+                singular[n] = True
     dq = np.matmul(J.transpose(0, 2, 1), y)[:, :, 0]
-    why[(why == GO_ON) & ~np.isfinite(dq).all(axis=1)] = "numerical"
+    if np.isfinite(dq).all() and not singular.any():
+        return dq, None
+    why = np.where(singular, "singular", np.where(np.isfinite(dq).all(axis=1), GO_ON, "numerical"))
     return dq, why
 
 
@@ -152,42 +166,38 @@ def iterate_many(problem: IKProblem, rule: Rule, params: dict[str, object], step
     """The batch loop: :func:`ikteach.ik.solve.iterate` on arrays, with the same stop rules."""
     kin, ch = problem.kinematics, problem.chain
     N, m = problem.target.shape[0], 3 * ch.n_effectors
-    Tf = problem.target.reshape(N, m)
-    gap, beyond = np.broadcast_to(problem.gap, (N,)), np.broadcast_to(problem.beyond, (N,))
-    lo, hi = ch.lower, ch.upper
     Q = np.repeat(problem.q0[None, :], N, axis=0)
     x, J = kin.evaluate_many(Q)
     assert J is not None
+    Tf = problem.target.reshape(N, m)
     e = Tf - x.reshape(N, m)
     e2 = np.einsum("nm,nm->n", e, e)
-    trace = _BatchTrace(Q, np.sqrt(e2), stop.window)
-    act = np.arange(N)
-    keep = trace.finish(act, stop.at_start_many(trace.err0, beyond), trace.err0)
-    act, e, e2, J = act[keep], e[keep], e2[keep], J[keep]
-    it = 0
-    while act.size:
+    tr = _BatchTrace(Q, np.sqrt(e2), np.broadcast_to(problem.gap, (N,)), np.broadcast_to(problem.beyond, (N,)), Tf,
+                     stop.window)
+    keep = tr.finish(stop.at_start_many(tr.err0, tr.beyond), tr.err0)
+    while tr.act.size:
+        if keep is not None:
+            e, e2, J = e[keep], e2[keep], J[keep]
         dq, why = damped_steps(rule, params, J, e, e2)
-        ok = trace.finish(act, why, np.sqrt(e2))
-        act, dq = act[ok], dq[ok]
-        if not act.size:
-            break
-        Qa = trace.Q[act] + step * dq
+        if why is not None and (ok := tr.finish(why, np.sqrt(e2))) is not None:
+            dq = dq[ok]
+            if not tr.act.size:
+                break
+        Qa = tr.Q + step * dq
         if problem.limits:
-            Qa = np.clip(Qa, lo, hi)
-        moved = np.linalg.norm(Qa - trace.Q[act], axis=1) if problem.limits else step * np.linalg.norm(dq, axis=1)
-        it += 1
+            Qa = np.clip(Qa, ch.lower, ch.upper)
+        dQ = Qa - tr.Q if problem.limits else step * dq
         x, J = kin.evaluate_many(Qa)
         assert J is not None
-        e = Tf[act] - x.reshape(len(act), m)
+        e = tr.Tf - x.reshape(len(Qa), m)
         e2 = np.einsum("nm,nm->n", e, e)
         err = np.sqrt(e2)
-        ago = trace.record(act, it, Qa, err)
-        held = at_limit_many(Qa, lo, hi) if problem.limits else np.zeros(len(act), dtype=bool)
-        why = stop.after_step_many(err, it, ago, gap[act], beyond[act], trace.since[act], moved,
-                                   np.linalg.norm(Qa, axis=1), held, trace.err0[act])
-        keep = trace.finish(act, why, err)
-        act, e, e2, J = act[keep], e[keep], e2[keep], J[keep]
-    return trace
+        ago = tr.record(Qa, err)
+        held = at_limit_many(Qa, ch.lower, ch.upper) if problem.limits else np.zeros(len(Qa), dtype=bool)
+        why = stop.after_step_many(err, tr.it, ago, tr.gap, tr.beyond, tr.since, np.sqrt(np.einsum("nk,nk->n", dQ, dQ)),
+                                   Qa, held, tr.err0)
+        keep = tr.finish(why, err)
+    return tr
 
 
 def solve_batch(sk: Skeleton, pose: Pose | ArrayLike | None, targets: ArrayLike, chain: Chain | None = None, *,
@@ -212,5 +222,5 @@ def solve_batch(sk: Skeleton, pose: Pose | ArrayLike | None, targets: ArrayLike,
     problem = ik_problem(sk, pose, targets, chain, start=start, end=end, limits=limits, batch=True)
     params = rule_params(lam, {"wbar": wbar})
     tr = iterate_many(problem, SOLVERS[method], params, float(step), stop)
-    return BatchResult(tr.best_q, tr.reason == "converged", tr.iters, tr.best, tr.reason, problem.target,
+    return BatchResult(tr.theta, tr.reason == "converged", tr.iters, tr.error, tr.reason, problem.target,
                        problem.chain, method, problem.theta, time.perf_counter() - t0)

@@ -188,30 +188,32 @@ class StopRule:
         return out
 
     def after_step_many(self, err: Array, it: int, err_ago: Array, gap: Array, beyond: Bools,
-                        since_best: NDArray[np.int64], moved: Array, q_norm: Array, held: Bools,
+                        since_best: NDArray[np.int64], moved: Array, Q: Array, held: Bools,
                         err0: Array) -> Reasons:
-        """:meth:`after_step` per target (``q_norm = |θ|``, ``held`` the at-limit flags, all
-        ``False`` without limits); :data:`GO_ON` where the target iterates on."""
+        """:meth:`after_step` per target (``Q`` the poses ``(n, n_dof)``, ``held`` the at-limit
+        flags, all ``False`` without limits); :data:`GO_ON` where the target iterates on."""
         with np.errstate(invalid="ignore"):  # a NaN/inf error is 'numerical' whatever the other tests say
             finite = np.isfinite(err)
             conv = finite & (err < self.tol)
             live = finite & ~conv
             slow = err_ago - err <= self.progress_tol * err
-            out = np.where(finite, GO_ON, "numerical").astype("<U11")
-            out[conv] = "converged"
             far = live & beyond & ((err - gap < self.tol) | slow)
-            out[far] = "unreachable"
             live &= ~far
             lim = live & slow & held
-            out[lim] = "limits"
             live &= ~lim
-            still = (moved <= self.stall_tol * STILL_CAP) & (moved <= self.stall_tol * (1.0 + q_norm))
-            tired = still | (since_best >= self.patience if self.patience is not None else False)
-            end = live & tired
-            out[end] = stuck_many(beyond, held, err, err0)[end]
+            still = moved <= self.stall_tol * STILL_CAP
+            if still.any():  # |θ| only where the first half of the test holds
+                still[still] = moved[still] <= self.stall_tol * (1.0 + np.linalg.norm(Q[still], axis=1))
+            end = live & (still | (since_best >= self.patience if self.patience is not None else False))
             live &= ~end
+            out = np.full(err.shape, GO_ON, dtype="<U11")
+            for mask, why in ((~finite, "numerical"), (conv, "converged"), (far, "unreachable"), (lim, "limits")):
+                if mask.any():
+                    out[mask] = why
+            if end.any():
+                out[end] = stuck_many(beyond[end], held[end], err[end], err0[end])
             if it >= self.max_iter:
-                out[live] = np.where(beyond, "unreachable", "max_iter")[live]
+                out[live] = np.where(beyond[live], "unreachable", "max_iter")
         return out
 
 
