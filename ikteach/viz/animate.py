@@ -25,9 +25,10 @@ from matplotlib.figure import Figure
 from numpy.typing import ArrayLike, NDArray
 
 from ..errors import IKTeachError, ParameterError
+from ..ik.result import IKResult
 from ..kinematics.fk import forward_kinematics
 from ..model.skeleton import Motion, Skeleton
-from .draw import SkeletonArtist, length_unit, new_figure
+from .draw import ChainLike, SkeletonArtist, length_unit, new_figure
 from .style import DPI, MIN_FONT, PALETTE
 
 __all__ = ["animate_solve", "animate_motion", "to_html", "save_animation", "ffmpeg_available", "frame_count"]
@@ -124,10 +125,11 @@ def _error_axes(ax2: Any, errs: NDArray[np.float64], method: str, reason: str, i
     return marker
 
 
-def animate_solve(result: Any, *, error_curve: bool = True, max_frames: int | None = None,
+def animate_solve(result: IKResult, *, error_curve: bool = True, max_frames: int | None = None,
                   interval: float = 120.0, figsize: tuple[float, float] | None = None, dpi: float = 80,
                   show_error: bool = True, names: bool = False, repeat: bool = True,
-                  title: str | None = None, freeze: bool = True, **artist_kw: Any) -> FuncAnimation:
+                  title: str | None = None, freeze: bool = True, elev: float = 12.0, azim: float = -60.0,
+                  ground: bool = True, linewidth: float = 2.0) -> FuncAnimation:
     """The iterations of an IK solve: frame ``k`` shows the pose ``θ_k`` before iteration ``k``.
 
     ``result`` is an ``IKResult`` from ``ikteach.solve(..., record_poses=True)``; there is one frame
@@ -152,7 +154,8 @@ def animate_solve(result: Any, *, error_curve: bool = True, max_frames: int | No
     fig = new_figure(_size(figsize, (720, 360) if error_curve else (480, 480), dpi), dpi, pyplot=False)
     ax3 = fig.add_axes((0.0, 0.0, 0.5, 1.0) if error_curve else (0.0, 0.0, 1.0, 1.0), projection="3d")
     art = SkeletonArtist(sk, poses[0], ax=ax3, chain=chain, target=target, lean=True, names=names,
-                         bounds=_bounds(sk, poses[idx], target), **artist_kw)
+                         bounds=_bounds(sk, poses[idx], target), elev=elev, azim=azim, ground=ground,
+                         linewidth=linewidth)
     art.title.set_fontsize(pt)
     art.show_error(show_error)
     head = title or f"{result.method}: {chain.start} → {', '.join(chain.ends)}"
@@ -198,9 +201,10 @@ def _frame_targets(target: ArrayLike | None, n_frames: int) -> NDArray[np.float6
 
 
 def animate_motion(sk: Skeleton, motion: Motion, *, skip: int = 1, start: int = 0, stop: int | None = None,
-                   chain: Any = None, target: ArrayLike | None = None, interval: float | None = None,
+                   chain: ChainLike = None, target: ArrayLike | None = None, interval: float | None = None,
                    figsize: tuple[float, float] | None = None, dpi: float = 80, names: bool = False,
-                   repeat: bool = True, title: str | None = None, **artist_kw: Any) -> FuncAnimation:
+                   repeat: bool = True, title: str | None = None, elev: float = 12.0, azim: float = -60.0,
+                   ground: bool = True, linewidth: float = 2.0) -> FuncAnimation:
     """A motion clip, every ``skip``-th frame from ``start`` to ``stop`` (exclusive; 0-based).
 
     ``target``: a goal to draw, fixed (``(3,)``) or moving (one row per frame of the whole clip,
@@ -222,7 +226,8 @@ def animate_motion(sk: Skeleton, motion: Motion, *, skip: int = 1, start: int = 
     extra = None if goals is None else goals[frames].reshape(-1, 3)
     art = SkeletonArtist(sk, th[frames[0]], ax=ax3, chain=chain, lean=True, names=names,
                          target=None if goals is None else goals[frames[0]],
-                         bounds=_bounds(sk, th[frames], extra), **artist_kw)
+                         bounds=_bounds(sk, th[frames], extra), elev=elev, azim=azim, ground=ground,
+                         linewidth=linewidth)
     art.title.set_fontsize(_text_pt(dpi))
     if goals is not None:
         art.show_error(True)

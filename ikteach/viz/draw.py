@@ -18,16 +18,22 @@ mode (``lean=True``) turns the chrome off; use it for interaction and animations
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
+from matplotlib.axes import Axes
 from matplotlib.figure import Figure
+from matplotlib.legend import Legend
 from numpy.typing import ArrayLike, NDArray
 
-from ..kinematics.chain import tree_path
+from ..errors import ParameterError
+from ..kinematics.chain import Chain, tree_path
 from ..kinematics.fk import FKResult, forward_kinematics
 from ..model.skeleton import Motion, Pose, Skeleton, theta_of
 from .style import DPI, LABEL, LEGEND, MIN_FONT, TICK, TITLE
+
+#: what a figure accepts as the chain to highlight: a Chain, ``(start, end)`` bone names, bone names
+ChainLike = Chain | tuple[str, str] | Sequence[str] | str | None
 
 __all__ = ["SkeletonArtist", "chain_bones", "length_unit", "new_figure", "manipulability_ellipsoid"]
 
@@ -74,7 +80,7 @@ def chain_bones(sk: Skeleton, start: str, end: str) -> list[str]:
     return tree_path(sk, start, end)[::-1]
 
 
-def _chain_info(sk: Skeleton, chain: Any) -> tuple[list[str], str | None]:
+def _chain_info(sk: Skeleton, chain: ChainLike) -> tuple[list[str], str | None]:
     """``(bones, end bone)`` of a chain given as an ``ikteach.Chain``, ``(start, end)`` or names."""
     if chain is None:
         return [], None
@@ -193,8 +199,8 @@ class SkeletonArtist:
         The view (degrees), looking at the skeleton's front by default.
     """
 
-    def __init__(self, sk: Skeleton, pose: Pose | ArrayLike | None = None, *, ax: Any = None,
-                 chain: Any = None, target: ArrayLike | None = None, lean: bool = False, names: bool = False,
+    def __init__(self, sk: Skeleton, pose: Pose | ArrayLike | None = None, *, ax: Axes | None = None,
+                 chain: ChainLike = None, target: ArrayLike | None = None, lean: bool = False, names: bool = False,
                  ground: bool = True, bounds: tuple[ArrayLike, ArrayLike] | None = None,
                  elev: float = 12.0, azim: float = -60.0, title: str | None = None,
                  figsize: tuple[float, float] = (6.4, 4.8), dpi: float = DPI, pyplot: bool = True,
@@ -203,12 +209,11 @@ class SkeletonArtist:
         self.lean = lean
         self.theta = theta_of(sk, pose)
         if ax is None:
-            fig = new_figure(figsize, dpi, pyplot=pyplot)
-            ax = fig.add_subplot(projection="3d")
-        self.ax = ax
-        self.fig = ax.figure
-        ax.view_init(elev=elev, azim=azim, vertical_axis="y")
-        ax.computed_zorder = False
+            ax = new_figure(figsize, dpi, pyplot=pyplot).add_subplot(projection="3d")
+        self.ax: Any = cast(Any, ax)  # a 3D axes (Axes3D: view_init, set_zlim, …)
+        self.fig: Figure = ax.get_figure(root=True)  # type: ignore[assignment]  # never None here
+        self.ax.view_init(elev=elev, azim=azim, vertical_axis="y")
+        self.ax.computed_zorder = False
         self.target: NDArray[np.float64] | None = _targets(target)
         self._chain_bones, self.end_bone = _chain_info(sk, chain)
         self.chain = chain
@@ -290,7 +295,7 @@ class SkeletonArtist:
             effs = [self.end_bone] if self.end_bone is not None else []
         self._eff_idx = np.array([self.sk.index(b) for b in effs], dtype=np.intp)
 
-    def set_chain(self, chain: Any) -> None:
+    def set_chain(self, chain: ChainLike) -> None:
         """Highlight another chain (``ikteach.Chain``, ``(start, end)`` or bone names) and redraw data."""
         self._chain_bones, self.end_bone = _chain_info(self.sk, chain)
         self.chain = chain
@@ -389,10 +394,12 @@ class SkeletonArtist:
 
     def _jacobian_now(self, J: ArrayLike | None) -> NDArray[np.float64]:
         if J is not None:
-            return np.asarray(J, dtype=float)
+            return np.asarray(J, dtype=np.float64)
+        if not isinstance(self.chain, Chain):
+            raise ParameterError("the Jacobian overlays need an ikteach.Chain (or pass J=)")
         from ..kinematics.jacobian import jacobian
 
-        return np.asarray(jacobian(self.sk, Pose(self.sk, self.theta), self.chain), dtype=float)
+        return np.asarray(jacobian(self.sk, Pose(self.sk, self.theta), self.chain), dtype=np.float64)
 
     def _move_overlays(self, J: ArrayLike | None) -> None:
         need = (self._jac is not None and self._jac["auto"]) or (self._ell is not None and self._ell["auto"])
@@ -461,14 +468,15 @@ class SkeletonArtist:
                 self._texts.append(txt)
                 self._text_bones.append(i)
 
-    def legend(self, **kw: Any) -> Any:
+    def legend(self, **kw: object) -> Legend:
         """A legend of the visible marks (skeleton, chain, end point, target, overlays)."""
         handles = [ln for k, ln in self.lines.items()
                    if ln.get_label() and not ln.get_label().startswith("_") and ln.get_visible()
                    and np.isfinite(np.asarray(ln.get_data_3d()[0], dtype=float)).any()]
         kw.setdefault("loc", "upper left")
         kw.setdefault("fontsize", LEGEND)
-        return self.ax.legend(handles=handles, **kw)
+        leg: Legend = self.ax.legend(handles=handles, **kw)
+        return leg
 
     # -- output -----------------------------------------------------------------------------------
     def data(self, name: str = "bones") -> NDArray[np.float64]:
@@ -479,7 +487,7 @@ class SkeletonArtist:
     def render(self) -> NDArray[np.uint8]:
         """Draw the figure now and return its pixels (RGBA, ``(h, w, 4)``)."""
         self.fig.canvas.draw()
-        return np.asarray(self.fig.canvas.buffer_rgba()).copy()
+        return np.asarray(self.fig.canvas.buffer_rgba()).copy()  # type: ignore[attr-defined]  # Agg canvas
 
     def _repr_png_(self) -> bytes:
         import io

@@ -18,6 +18,7 @@ from matplotlib.figure import Figure
 from numpy.typing import ArrayLike, NDArray
 
 from ..errors import ParameterError
+from ..ik.result import IKResult
 from ..model.skeleton import Motion, Skeleton
 from .draw import length_unit, new_figure
 from .style import FIGURE_WIDTH, LABEL, LEGEND, PALETTE, TICK, TITLE
@@ -69,7 +70,7 @@ def _finish(ax: Axes, ncol: int = 1, logy: bool = False) -> None:
     ax.legend(fontsize=LEGEND, ncol=ncol)
 
 
-def plot_error_curves(results: Mapping[str, Any] | Sequence[Any], *, tol: float | None = None,
+def plot_error_curves(results: Mapping[str, IKResult | ArrayLike] | Sequence[IKResult], *, tol: float | None = None,
                       unit: str | None = None, ax: Axes | None = None, title: str | None = None,
                       pyplot: bool = True) -> Figure:
     """``|e_k| = |t − x(θ_k)|`` against iteration ``k`` for several solves, on one log axis.
@@ -84,7 +85,7 @@ def plot_error_curves(results: Mapping[str, Any] | Sequence[Any], *, tol: float 
     u = _unit_of([r for _, r in items], unit)
     for i, (label, r) in enumerate(items):
         e = _errors(r)
-        extra = f" ({r.reason}, {r.iterations} it.)" if hasattr(r, "reason") else ""
+        extra = f" ({r.reason}, {r.iterations} it.)" if isinstance(r, IKResult) else ""
         ls = "-" if i < len(PALETTE) else "--"
         ax.semilogy(np.arange(len(e)), _positive(e), lw=1.8, ls=ls, color=PALETTE[i % len(PALETTE)],
                     label=f"{label}{extra}")
@@ -147,7 +148,7 @@ def _sweep(xs: ArrayLike, results: Sequence[Any] | None, iterations: ArrayLike |
     return _figure(a1)
 
 
-def plot_step_sweep(steps: ArrayLike, results: Sequence[Any] | None = None, *, iterations: ArrayLike | None = None,
+def plot_step_sweep(steps: ArrayLike, results: Sequence[IKResult] | None = None, *, iterations: ArrayLike | None = None,
                     errors: ArrayLike | None = None, converged: ArrayLike | None = None, tol: float | None = None,
                     unit: str | None = None, method: str | None = None, axes: Sequence[Axes] | None = None,
                     logx: bool = True, title: str | None = None, pyplot: bool = True) -> Figure:
@@ -162,7 +163,8 @@ def plot_step_sweep(steps: ArrayLike, results: Sequence[Any] | None = None, *, i
                   m or "per step")
 
 
-def plot_damping_sweep(lams: ArrayLike, results: Sequence[Any] | None = None, *, iterations: ArrayLike | None = None,
+def plot_damping_sweep(lams: ArrayLike, results: Sequence[IKResult] | None = None, *,
+                       iterations: ArrayLike | None = None,
                        errors: ArrayLike | None = None, converged: ArrayLike | None = None,
                        tol: float | None = None, unit: str | None = None, method: str | None = None,
                        axes: Sequence[Axes] | None = None, logx: bool = True, title: str | None = None,
@@ -209,7 +211,8 @@ def _pick_dofs(sk: Skeleton, th: NDArray[np.float64], dofs: Sequence[tuple[str, 
     return sorted(cand[int(i)] for i in order)
 
 
-def plot_joint_trajectories(sk: Skeleton, data: Any, dofs: Sequence[tuple[str, str]] | Sequence[int] | None = None,
+def plot_joint_trajectories(sk: Skeleton, data: IKResult | Motion | ArrayLike,
+                            dofs: Sequence[tuple[str, str]] | Sequence[int] | None = None,
                             *, ax: Axes | None = None, max_dofs: int = 10, title: str | None = None,
                             pyplot: bool = True) -> Figure:
     """Joint angles (degrees) over the iterations of a solve or the frames of a clip.

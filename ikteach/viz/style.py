@@ -58,7 +58,7 @@ STYLE: dict[str, Any] = {
 }
 
 
-def lecture_style() -> dict[str, Any]:
+def lecture_style() -> dict[str, object]:
     """Make the lecture-hall style matplotlib's default (``rcParams``) and return it."""
     import matplotlib.style
 
