@@ -9,9 +9,10 @@
 
 from __future__ import annotations
 
-import math
 import re
 from pathlib import Path
+
+import numpy as np
 
 from ..errors import IKFileError
 from .asf_records import AsfBoneRecord, AsfHierarchyLine, AsfLine, AsfRoot, AsfSection, AsfUnits, Vec3
@@ -172,11 +173,12 @@ def unit_direction(path: Path, line: AsfLine) -> Vec3:
     big = max(abs(v) for v in d)
     if big == 0:
         return (0.0, 0.0, 0.0)
-    x, y, z = (v / big for v in d)
-    n = math.sqrt(x * x + y * y + z * z)
+    u = np.array(d) / big
+    n = float(np.linalg.norm(u))
     if abs(big * n - 1.0) <= 4e-16:
         return d  # already a unit vector (as ikteach writes them): kept as written, so save → load is exact
-    return (x / n, y / n, z / n)
+    u = u / n
+    return (float(u[0]), float(u[1]), float(u[2]))
 
 
 def _length(path: Path, line: AsfLine) -> float:
