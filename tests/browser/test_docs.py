@@ -209,6 +209,7 @@ def test_menu_button_opens_the_site_menu_on_every_page(docs_site: str, page_at: 
     failures = []
     for name in PAGES:
         _open(page, f"{docs_site}{name}.html")
+        page.log.clear()  # errors while loading are test_page_has_no_javascript_error's; here: the menu's
         button = page.locator(MENU_BUTTON).first
         if not button.is_visible():
             failures.append(f"{name}: no visible menu button")
@@ -234,7 +235,7 @@ def test_menu_button_opens_the_site_menu_on_every_page(docs_site: str, page_at: 
             failures.append(f"{name}: before {before}, after the click {after}")
         errors = page.log.errors()
         if errors:
-            failures.append(f"{name}: JavaScript errors {errors}")
+            failures.append(f"{name}: JavaScript errors when the menu was used: {errors}")
         page.log.clear()
     assert not failures, f"at {width} px the menu button did not work:\n" + "\n".join(failures)
 
