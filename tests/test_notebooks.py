@@ -35,7 +35,8 @@ import pytest
 from nbclient import NotebookClient
 
 REPO = Path(__file__).resolve().parent.parent
-DATA = REPO / "tests" / "data"  # the course files ship with the repository (CMU data: mocap.cs.cmu.edu, NSF EIA-0196217)
+# the course files ship with the repository (CMU data: mocap.cs.cmu.edu, NSF EIA-0196217)
+DATA = REPO / "tests" / "data"
 DATA_MISSING_REASON = f"course data not found at {DATA} (it ships with the repository)"
 NOTEBOOKS = sorted((REPO / "notebooks").glob("*.ipynb"))
 IDS = [p.stem for p in NOTEBOOKS]

@@ -285,7 +285,8 @@ def docs_site(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
 @pytest.fixture(scope="session")
 def lab(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Server]:
     """JupyterLab on a temporary copy of notebooks/ (autosave never touches the repository)."""
-    if shutil.which("jupyter-lab", path=str(Path(sys.executable).parent) + os.pathsep + os.environ.get("PATH", "")) is None:
+    search_path = str(Path(sys.executable).parent) + os.pathsep + os.environ.get("PATH", "")
+    if shutil.which("jupyter-lab", path=search_path) is None:
         unavailable('JupyterLab is not installed (pip install -e ".[lab]")')
     base = tmp_path_factory.mktemp("lab")
     root = base / "notebooks"
@@ -331,8 +332,8 @@ def app_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Server]:
     if has_app_cmd and script.exists():
         cmd = [str(script), "app", str(nb), "--port", str(port)]
     else:
-        cmd = [sys.executable, "-c", "import sys, ikteach.app as a; sys.exit(a.serve(sys.argv[1], port=int(sys.argv[2])))",
-               str(nb), str(port)]
+        serve = "import sys, ikteach.app as a; sys.exit(a.serve(sys.argv[1], port=int(sys.argv[2])))"
+        cmd = [sys.executable, "-c", serve, str(nb), str(port)]
     url = f"http://127.0.0.1:{port}/"
     server = start_server(cmd, f"{url}voila/static/extension.js", tmp_path_factory.mktemp("app") / "app.log",
                           cwd=REPO, env=clean_env(), timeout=120, url=url)
