@@ -1,12 +1,23 @@
-"""The classroom app: the interactive reaching notebook as a stand-alone page, served by Voilà.
+"""The classroom app: the reach panel as a stand-alone page, served by Voilà.
 
-``ikteach app`` (or :func:`serve`) starts Voilà on a notebook — by default
-``notebooks/07_interactive_reaching.ipynb`` of the repository checkout this package was installed
-from — on ``127.0.0.1``, prints the URL once the server answers, and runs until Ctrl-C, which stops
-the server and exits with status 0. Voilà is an extra: ``pip install -e ".[app]"``.
+``ikteach app`` (or :func:`serve`) starts Voilà on a page — by default the one that ships with the
+package (``ikteach/app_page/reach.ipynb``: a title, three lines of help and the panel, nothing
+else; it works from an installed wheel) — on ``127.0.0.1``, prints the URL once the server answers,
+and runs until Ctrl-C, which stops the server and exits with status 0. Voilà is an extra:
+``pip install "ikteach[app]"``.
 
-Voilà runs the notebook from a fresh kernel for every visitor, shows the outputs and widgets and
-hides the code; the sliders are live, exactly as in JupyterLab.
+For a classroom the server is set up so that (see :func:`voila_command`):
+
+* the first view is quick: one kernel is started and runs the page before anyone asks
+  (Voilà's *preheated kernels*), and the next one is prepared as soon as it is taken;
+* kernels do not pile up: a tab that closes shuts its kernel down (the page's shutdown request is
+  accepted without an XSRF cookie, which Voilà's page does not have), and a kernel idle for
+  ``cull_idle_s`` seconds is shut down anyway;
+* the page asks no outside host for anything (the ``ikteach`` Voilà template drops the lab
+  template's CDN font links; everything else Voilà and the widgets load is served by Voilà).
+
+The course's ``IKTEACH_*`` variables (the class's skeleton) reach the kernels through the
+environment the server is started with.
 """
 
 from __future__ import annotations
@@ -27,10 +38,14 @@ from types import FrameType
 
 from .errors import IKTeachError
 
-__all__ = ["DEFAULT_NOTEBOOK", "AppError", "default_notebook", "serve", "voila_command"]
+__all__ = ["DEFAULT_NOTEBOOK", "PAGE_DIR", "AppError", "default_notebook", "serve", "voila_command"]
 
-#: The notebook the app serves when none is given (relative to the repository's ``notebooks/``).
-DEFAULT_NOTEBOOK = "07_interactive_reaching.ipynb"
+#: The folder of the packaged page and its Voilà template (package data).
+PAGE_DIR = Path(__file__).resolve().parent / "app_page"
+#: The page the app serves when none is given (in :data:`PAGE_DIR`).
+DEFAULT_NOTEBOOK = "reach.ipynb"
+#: Seconds a kernel may sit idle (no message either way) before the server shuts it down.
+CULL_IDLE_S = 600
 
 _STOP_GRACE_S = 10.0
 
@@ -40,20 +55,12 @@ class AppError(IKTeachError):
 
 
 def default_notebook() -> Path:
-    """``notebooks/07_interactive_reaching.ipynb`` next to the package's checkout (or in the
-    current folder's ``notebooks/``). Raises :class:`AppError` when neither exists."""
-    candidates = [
-        Path(__file__).resolve().parent.parent / "notebooks" / DEFAULT_NOTEBOOK,
-        Path.cwd() / "notebooks" / DEFAULT_NOTEBOOK,
-    ]
-    for path in candidates:
-        if path.is_file():
-            return path
-    raise AppError(
-        f"the interactive notebook {DEFAULT_NOTEBOOK} was not found (looked in "
-        + ", ".join(str(p.parent) for p in candidates)
-        + "); run from a clone of the repository or give the notebook's path"
-    )
+    """The packaged classroom page, ``ikteach/app_page/reach.ipynb``; :class:`AppError` if the
+    installation lost it."""
+    path = PAGE_DIR / DEFAULT_NOTEBOOK
+    if not path.is_file():
+        raise AppError(f"the classroom page {path} is missing from this installation of ikteach; reinstall it")
+    return path
 
 
 def _free_port(ip: str) -> int:
@@ -68,16 +75,34 @@ def _url(ip: str, port: int) -> str:
 
 
 def voila_command(notebook: Path, port: int, ip: str, open_browser: bool = False,
-                  extra_args: Sequence[str] = ()) -> list[str]:
-    """The Voilà command line :func:`serve` runs (fixed port: no silent retry on another one)."""
+                  extra_args: Sequence[str] = (), *, cull_idle_s: int = CULL_IDLE_S) -> list[str]:
+    """The Voilà command line :func:`serve` runs (fixed port: no silent retry on another one).
+
+    ``--preheat_kernel`` with a pool of one kernel: the page is rendered before the first visitor;
+    ``disable_check_xsrf``: the page's kernel-shutdown request on closing the tab is accepted;
+    the ``MappingKernelManager`` cull settings shut idle kernels down; ``--template=ikteach`` the
+    page without outside requests (found through ``JUPYTER_PATH``, see :func:`server_env`).
+    """
     cmd = [
         sys.executable, "-m", "voila", str(notebook),
         f"--port={port}", f"--Voila.ip={ip}", "--Voila.port_retries=0",
-        "--show_tracebacks=True",
+        "--show_tracebacks=True", "--template=ikteach",
+        "--preheat_kernel=True", "--pool_size=1",
+        "--Voila.tornado_settings=disable_check_xsrf=True",
+        f"--MappingKernelManager.cull_idle_timeout={int(cull_idle_s)}",
+        f"--MappingKernelManager.cull_interval={max(5, min(60, int(cull_idle_s) // 4))}",
+        "--MappingKernelManager.cull_connected=False",
     ]
     if not open_browser:
         cmd.append("--no-browser")
     return cmd + list(extra_args)
+
+
+def server_env() -> dict[str, str]:
+    """The server's environment: this one, with the packaged Voilà template on ``JUPYTER_PATH``."""
+    env = dict(os.environ)
+    env["JUPYTER_PATH"] = os.pathsep.join(p for p in (str(PAGE_DIR), env.get("JUPYTER_PATH", "")) if p)
+    return env
 
 
 def _answers(url: str) -> bool:
@@ -108,7 +133,7 @@ def serve(notebook: str | os.PathLike[str] | None = None, port: int = 8866, ip: 
     Parameters
     ----------
     notebook
-        Path of the notebook to serve; ``None`` for the interactive reaching notebook.
+        Path of the notebook to serve; ``None`` for the packaged classroom page.
     port
         TCP port (``0``: a free one). Voilà is told not to fall back to another port.
     ip
@@ -127,7 +152,7 @@ def serve(notebook: str | os.PathLike[str] | None = None, port: int = 8866, ip: 
         ``0`` after Ctrl-C (or SIGTERM) stopped the server, else Voilà's own exit status.
     """
     if importlib.util.find_spec("voila") is None:
-        raise AppError('Voilà is not installed: pip install -e ".[app]"')
+        raise AppError('Voilà is not installed: pip install "ikteach[app]"')
     path = Path(notebook) if notebook is not None else default_notebook()
     if not path.is_file():
         raise AppError(f"{path}: no such notebook")
@@ -138,7 +163,7 @@ def serve(notebook: str | os.PathLike[str] | None = None, port: int = 8866, ip: 
 
     # A session of its own, so that the terminal's Ctrl-C reaches only us and we stop Voilà once.
     proc = subprocess.Popen(voila_command(path, port, ip, open_browser, extra_args),
-                            cwd=path.parent, stdin=subprocess.DEVNULL, start_new_session=True)
+                            cwd=path.parent, env=server_env(), stdin=subprocess.DEVNULL, start_new_session=True)
 
     restore: signal.Handlers | None = None
     if threading.current_thread() is threading.main_thread():

@@ -312,7 +312,7 @@ def _cmd_fk(args: argparse.Namespace) -> int:
 
 
 def _args_app(p: argparse.ArgumentParser) -> None:
-    p.add_argument("notebook", nargs="?", help="notebook to serve (default: notebooks/07_interactive_reaching.ipynb)")
+    p.add_argument("notebook", nargs="?", help="notebook to serve (default: the reach panel page that ships with ikteach)")
     p.add_argument("--port", type=int, default=8866, help="TCP port (default 8866; 0 picks a free one)")
     p.add_argument("--ip", default="127.0.0.1", help="address to listen on (default 127.0.0.1; 0.0.0.0: a classroom)")
     p.add_argument("--open", action="store_true", help="open the page in the default browser")
@@ -506,7 +506,7 @@ class Command:
 COMMANDS: dict[str, Command] = {
     "info": Command("bones, DOF, frames, units, bounding box and hierarchy", _args_info, _cmd_info),
     "fk": Command("forward kinematics: every bone's end point for one frame", _args_fk, _cmd_fk),
-    "app": Command("the classroom app: the interactive reaching notebook served by Voila (Ctrl-C stops it)",
+    "app": Command("the classroom app: the reach panel as a page, served by Voila (Ctrl-C stops it)",
                    _args_app, _cmd_app),
     "reach": Command("solve IK and render the iterations as an animation (.gif, .html or .mp4)",
                      _args_reach, _cmd_reach),

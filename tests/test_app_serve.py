@@ -11,13 +11,13 @@ from pathlib import Path
 
 import pytest
 
-from ikteach.app import DEFAULT_NOTEBOOK, AppError, default_notebook, voila_command
+import ikteach
+from ikteach.app import DEFAULT_NOTEBOOK, PAGE_DIR, default_notebook, voila_command
 from ikteach.cli import main
 
 pytest.importorskip("voila", reason='Voila is not installed (pip install -e ".[app]")')
 nbformat = pytest.importorskip("nbformat")
 
-REPO = Path(__file__).resolve().parent.parent
 
 
 def _tiny_notebook(path: Path) -> Path:
@@ -28,13 +28,25 @@ def _tiny_notebook(path: Path) -> Path:
     return path
 
 
-def test_default_notebook_is_the_interactive_one() -> None:
-    expected = REPO / "notebooks" / DEFAULT_NOTEBOOK
-    if expected.is_file():
-        assert default_notebook() == expected
-    else:
-        with pytest.raises(AppError, match=DEFAULT_NOTEBOOK):
-            default_notebook()
+def test_default_page_ships_with_the_package() -> None:
+    """The app serves its own page (package data), not a notebook of a checkout: a title, help and
+    the panel; no exercise, no printed repr."""
+    page = default_notebook()
+    assert page.name == DEFAULT_NOTEBOOK and page.is_relative_to(Path(ikteach.__file__).parent)
+    nb = nbformat.read(page, as_version=4)
+    code = [c.source for c in nb.cells if c.cell_type == "code"]
+    assert len(code) == 1 and code[0].rstrip().endswith("panel"), code
+    assert "print(" not in code[0] and "exercises" not in code[0] and "check_" not in code[0]
+    assert nb.cells[0].cell_type == "markdown" and nb.cells[0].source.startswith("# ")
+    template = PAGE_DIR / "voila" / "templates" / "ikteach" / "index.html.j2"
+    assert template.is_file()
+
+
+def test_voila_command_preheats_culls_and_accepts_the_tab_close(tmp_path: Path) -> None:
+    cmd = voila_command(tmp_path / "x.ipynb", 8866, "127.0.0.1")
+    assert "--preheat_kernel=True" in cmd and "--pool_size=1" in cmd and "--template=ikteach" in cmd
+    assert any(a.startswith("--MappingKernelManager.cull_idle_timeout=") for a in cmd)
+    assert "--Voila.tornado_settings=disable_check_xsrf=True" in cmd
 
 
 def test_voila_command_is_local_and_fixed_port(tmp_path: Path) -> None:

@@ -106,7 +106,7 @@ class SkeletonScene {
     const c = new Vector3((b[0] + b[3]) / 2, (b[1] + b[4]) / 2, (b[2] + b[5]) / 2);
     const s = this.size();
     this.controls.target.copy(c);
-    this.camera.position.set(c.x + 0.9 * s, c.y + 0.45 * s, c.z + 1.9 * s);
+    this.camera.position.set(c.x + 0.55 * s, c.y + 0.3 * s, c.z + 1.25 * s);
     this.camera.near = 0.01 * s;
     this.camera.far = 50 * s;
     this.camera.updateProjectionMatrix();
@@ -200,8 +200,9 @@ class SkeletonScene {
       this.pending = false;
       this.renderer.render(this.scene, this.camera);
       this.frames += 1;
-      this.host.dataset.frames = String(this.frames);
-      this.host.dispatchEvent(new CustomEvent("ikteach-rendered", { detail: { why: this.why, t: performance.now() } }));
+      const root = this.host.closest(".ikteach-view") || this.host;
+      root.dataset.frames = String(this.frames);
+      root.dispatchEvent(new CustomEvent("ikteach-rendered", { detail: { why: this.why, t: performance.now() } }));
     });
   }
 
@@ -303,7 +304,13 @@ function render({ model, el }) {
   const solver = new Solver(model, (s) => { status.dataset.warning = s; });
   const grid = { targets: null, points: null, info: null };
   const clip = { frames: null };
-  root.__ikteach = { view, solver, model, grid };
+  // for tests and benchmarks: where the target ball is on screen (client pixels)
+  const targetScreen = () => {
+    const v = view.target.position.clone().project(view.camera);
+    const r = view.canvas.getBoundingClientRect();
+    return { x: r.left + (v.x + 1) / 2 * r.width, y: r.top + (1 - v.y) / 2 * r.height };
+  };
+  root.__ikteach = { view, solver, model, grid, targetScreen };
 
   function loadGrid() {
     const g = model.get("grid");

@@ -1,0 +1,102 @@
+"""Checks on the browser's skeleton view (``ikteach.viz.skeleton_view``), shared by the JupyterLab,
+Voilà and static-site tests: pixels of its WebGL canvas, the target ball's place on screen, a drag,
+an orbit, websocket frames the page sends, labels cut at a narrow width."""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+VIEW = ".ikteach-view"
+CANVAS = ".ikteach-view canvas"
+
+
+def wait(cond: Any, timeout: float, what: str, interval: float = 0.05) -> Any:
+    deadline = time.monotonic() + timeout
+    while True:
+        value = cond()
+        if value:
+            return value
+        if time.monotonic() > deadline:
+            raise AssertionError(f"timed out after {timeout:g} s waiting for {what}")
+        time.sleep(interval)
+
+
+def wait_for_view(page: Any, timeout: float) -> None:
+    """The view is on the page and has drawn at least one frame."""
+    page.locator(CANVAS).first.wait_for(state="visible", timeout=timeout * 1000)
+    page.locator(VIEW).first.scroll_into_view_if_needed()
+    wait(lambda: int(page.locator(VIEW).first.get_attribute("data-frames") or 0) > 0, timeout, "a first frame")
+
+
+def pixels(page: Any) -> str:
+    """The canvas's pixels (a PNG data URL: the renderer keeps its drawing buffer)."""
+    return str(page.locator(CANVAS).first.evaluate("c => c.toDataURL()"))
+
+
+def mode(page: Any) -> str:
+    return str(page.locator(VIEW).first.get_attribute("data-mode"))
+
+
+def target_on_screen(page: Any) -> tuple[float, float]:
+    p = page.locator(VIEW).first.evaluate("e => e.__ikteach.targetScreen()")
+    return float(p["x"]), float(p["y"])
+
+
+def drag_target(page: Any, dx: float, dy: float, steps: int = 6, *, during: Any = None) -> list[Any]:
+    """Press on the red ball, move by ``(dx, dy)`` pixels in ``steps`` moves and release; ``during(k)``
+    runs after each move, before the release; its results are returned."""
+    x, y = target_on_screen(page)
+    page.mouse.move(x, y)
+    page.mouse.down()
+    out = []
+    for k in range(1, steps + 1):
+        page.mouse.move(x + dx * k / steps, y + dy * k / steps)
+        if during is not None:
+            out.append(during(k))
+    page.mouse.up()
+    return out
+
+
+def orbit(page: Any, dx: float = 120, steps: int = 6) -> None:
+    """Drag on an empty part of the canvas (its left edge, half way down): the camera turns."""
+    box = page.locator(CANVAS).first.bounding_box()
+    x, y = box["x"] + 12, box["y"] + box["height"] * 0.5
+    page.mouse.move(x, y)
+    page.mouse.down()
+    for k in range(1, steps + 1):
+        page.mouse.move(x + dx * k / steps, y + 10 * k / steps)
+    page.mouse.up()
+
+
+class Frames:
+    """Counts the websocket frames the page sends (to the kernel)."""
+
+    def __init__(self, page: Any) -> None:
+        self.sent: list[Any] = []
+        page.on("websocket", lambda ws: ws.on("framesent", self.sent.append))
+
+    def count(self) -> int:
+        return len(self.sent)
+
+
+def cut_or_hidden(page: Any, root: str) -> list[str]:
+    """Texts in ``root`` that are cut (text wider than its box) or stick out of the window."""
+    return list(page.evaluate(
+        """(root) => {
+          const out = [], W = document.documentElement.clientWidth;
+          const els = document.querySelectorAll(root + ' label, ' + root + ' button, ' + root +
+            ' .widget-readout, ' + root + ' .ikteach-readout, ' + root + ' .ikteach-view-status, ' + root +
+            ' .ikteach-error-curve svg, ' + root + ' canvas, ' + root + ' select, ' + root + ' input');
+          for (const e of els) {
+            const r = e.getBoundingClientRect();
+            if (r.width === 0 && r.height === 0) { continue; }
+            const name = (e.innerText || e.getAttribute('title') || e.tagName).trim().slice(0, 40);
+            const box = e.tagName === 'SELECT' || e.tagName === 'INPUT';
+            if (!box && e.scrollWidth > e.clientWidth + 1) out.push('cut: ' + name);
+            if (r.right > W + 1 || r.left < -1) {
+              out.push('outside the window: ' + name + ' ' + Math.round(r.left) + '..' + Math.round(r.right));
+            }
+          }
+          return out;
+        }""", root))
