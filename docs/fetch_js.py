@@ -45,8 +45,31 @@ def is_complete() -> bool:
     return all((HERE / "_static" / p).is_file() for p in (MATHJAX_JS, REQUIRE_JS, WIDGETS_JS))
 
 
+def copy_anywidget() -> None:
+    """anywidget's AMD module (from the installed Python package: the same version the kernel
+    speaks) next to the widget manager, for the reach panel's saved view (``vendor/anywidget/``)."""
+    import importlib.resources
+
+    src = importlib.resources.files("anywidget") / "nbextension" / "index.js"
+    dst = VENDOR / "anywidget" / "index.js"
+    dst.parent.mkdir(parents=True, exist_ok=True)
+    data = src.read_bytes()
+    if not dst.is_file() or dst.read_bytes() != data:
+        dst.write_bytes(data)
+    lic = importlib.resources.files("anywidget").parent / f"anywidget-{_version('anywidget')}.dist-info" / "licenses"
+    for f in (lic.iterdir() if lic.is_dir() else []):
+        shutil.copy2(f, dst.parent / f.name)
+
+
+def _version(name: str) -> str:
+    from importlib.metadata import version
+
+    return version(name)
+
+
 def fetch(force: bool = False) -> None:
     if is_complete() and not force:
+        copy_anywidget()
         return
     npm = shutil.which("npm")
     if npm is None:
@@ -74,6 +97,7 @@ def fetch(force: bool = False) -> None:
         STAMP.write_text(json.dumps(PACKAGES, indent=1) + "\n")
     if not is_complete():
         raise SystemExit(f"docs/fetch_js.py: {VENDOR} is incomplete after npm install")
+    copy_anywidget()
 
 
 if __name__ == "__main__":

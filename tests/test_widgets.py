@@ -249,3 +249,141 @@ def test_fmt_number_is_plain():
     assert fmt_number(12) == "12"
     assert fmt_number(0.00081234) == "0.0008123"
     assert fmt_number(-1.5e-7) == "-1.5e-07"
+
+
+# --- the browser view (three.js in the page; the kernel sends numbers) ------------------------------
+def browser_panel(humanoid, **kw):
+    sk, motion = humanoid
+    kw.setdefault("precompute", 0)
+    return ReachPanel(sk, motion.pose(0), view="browser", **kw)
+
+
+def test_browser_view_sends_numbers_not_images(humanoid):
+    from ikteach.viz.reach_state import joint_points
+
+    p = browser_panel(humanoid)
+    assert p.view_name == "browser" and p.live and p.x.continuous_update
+    res = p.solve()
+    v = p.browser_view
+    pts = np.array(v.points).reshape(-1, 3)
+    np.testing.assert_allclose(pts, joint_points(p.sk, res.pose.theta))
+    fk = ikteach.forward_kinematics(p.sk, res.pose)
+    np.testing.assert_allclose(pts[v.end_bone + 1], fk.end_of("rfingers"))
+    for i, s in enumerate(v.segs):  # each bone is the segment parent's end -> its end
+        np.testing.assert_allclose(pts[s], fk.start[i], atol=1e-12)
+    assert {p.sk.names[i] for i in v.chain_bones} == set(p.chain.bones)
+    np.testing.assert_allclose(v.solved_target, p.target)
+    state = v.get_state()
+    assert not any(isinstance(x, bytes | bytearray | memoryview) for x in state.values()), "no images"
+    assert "three" in v._esm[:200] and len(v._esm) < 800_000
+
+
+def test_browser_view_bundle_is_built_from_its_source():
+    import hashlib
+    from importlib import resources
+
+    static = resources.files("ikteach.viz") / "static"
+    src = (static / "reach_view.js").read_bytes()
+    first = (static / "reach_view.bundle.js").read_text().splitlines()[0]
+    assert hashlib.sha256(src).hexdigest() in first, "reach_view.js changed: run python tools/build_view_js.py"
+    body = (static / "reach_view.bundle.js").read_text()
+    assert "import(" not in body.replace("import(URL", "") and "cdn" not in body.lower(), "no module from elsewhere"
+    assert (static / "three.LICENSE").read_text().startswith("The MIT License")
+
+
+def test_requests_from_the_page_coalesce_and_stale_ones_drop(humanoid):
+    p = browser_panel(humanoid)
+    p.solve()
+    v = p.browser_view
+    n = p.n_solves
+    t1 = p.target + [0.03, 0.0, 0.0]
+    p._on_view_msg(v, {"type": "target", "seq": 1, "gen": v.gen, "t": list(t1)}, [])
+    assert p.n_solves == n + 1 and v.ack == 1
+    np.testing.assert_allclose(p.target, t1)
+    # an older request arriving late is dropped (acknowledged, not solved)
+    p._on_view_msg(v, {"type": "target", "seq": 1, "gen": v.gen, "t": list(t1 + 0.02)}, [])
+    assert p.n_solves == n + 1
+    # code moved the target since the page asked: the page's request is stale
+    gen = v.gen
+    p.set_target(*(t1 - [0.0, 0.03, 0.0]))
+    assert v.gen == gen + 1
+    p._on_view_msg(v, {"type": "target", "seq": 2, "gen": gen, "t": list(t1 + 0.05)}, [])
+    assert p.n_solves == n + 2 and v.ack == 2
+    # the same target again (a slider snapping onto its grid): acknowledged, no solve
+    p._on_view_msg(v, {"type": "target", "seq": 3, "gen": v.gen, "t": list(p.target + 1e-9)}, [])
+    assert p.n_solves == n + 2 and v.ack == 3
+    # a bad target: a message, the pose kept, acknowledged
+    p._on_view_msg(v, {"type": "target", "seq": 4, "gen": v.gen, "t": [float("nan"), 0.0, 0.0]}, [])
+    assert "finite" in p.message_text and v.ack == 4 and p.n_solves == n + 2
+
+
+def test_parameter_change_after_convergence_compares_from_the_start_pose(humanoid):
+    p = browser_panel(humanoid, method="dls")
+    p.set_target(*(p.target + [0.05, 0.02, 0.0]))
+    p.solve()
+    assert p.result.iterations == 0  # converged: a warm solve has nothing left to do
+    p.method_w.value = "pinv"
+    res = p.result
+    assert res.method == "pinv" and res.iterations > 0
+    np.testing.assert_allclose(res.history.poses[0], p.pose0.theta)  # from the start pose
+    assert "start pose" in p.readout_text
+    p.warm_w.value = True  # warm start: continue from the pose shown
+    shown = p.pose.theta.copy()
+    p.step_w.value = 0.5
+    np.testing.assert_allclose(p.result.history.poses[0], shown)
+    p.limits_w.value = True
+    assert p.settings["limits"] and p.solve_kw["limits"]
+
+
+def test_play_sends_the_solve_as_a_clip_of_poses(humanoid):
+    import base64
+
+    from ikteach.viz.reach_state import joint_points
+
+    p = browser_panel(humanoid, step=0.3, max_iter=20)
+    p.set_target(*(p.target + [0.1, 0.1, 0.0]))
+    res = p.result
+    assert p.play()
+    raw = np.frombuffer(base64.b64decode(p.browser_view.frames), dtype="<f4").reshape(len(res.history.poses), -1, 3)
+    np.testing.assert_allclose(raw, joint_points(p.sk, res.history.poses), atol=1e-5)
+    p.frame_w.value = 3
+    assert np.allclose(p.artist.theta, res.history.poses[3])
+    p.show_clip(res.history.poses[::2], np.repeat(p.target[None], len(res.history.poses[::2]), axis=0))
+    assert p.frame_w.max == len(res.history.poses[::2]) - 1
+
+
+def test_static_pages_get_a_grid_of_precomputed_solves(humanoid):
+    import base64
+
+    p = browser_panel(humanoid, precompute=7)
+    g = p.grid
+    pivot = ikteach.forward_kinematics(p.sk, p.pose0).start_of(p.chain.first_pivot)
+    assert len(g.targets) > 50 and np.all(np.linalg.norm(g.targets - pivot, axis=1) <= p.chain.reach * (1 + 1e-9))
+    grid = p.browser_view.grid
+    assert grid["n"] == 7 and grid["method"] == "lm" and grid["count"] == len(g.targets)
+    pts = np.frombuffer(base64.b64decode(grid["points"]), dtype="<f4").reshape(len(g.targets), -1, 3)
+    k = g.nearest(p.target)
+    e = pts[k][p.browser_view.end_bone + 1]
+    if g.reason[k] == "converged":
+        assert np.linalg.norm(e - g.targets[k]) < 2e-3 * p.size
+    assert sum(r == "converged" for r in g.reason) >= 0.9 * len(g.reason)
+
+
+def test_jacobian_arrows_and_ellipsoid(humanoid):
+    p = browser_panel(humanoid)
+    p.solve()
+    p.jac_w.value = True
+    p.ell_w.value = True
+    v = p.browser_view
+    J = ikteach.jacobian(p.sk, p.pose, p.chain)
+    np.testing.assert_allclose(np.array(v.jac).reshape(-1, 3), J[:3].T)
+    axes = np.array(v.ell).reshape(3, 3)  # rows sigma_i u_i:  sum a a^T = J J^T
+    np.testing.assert_allclose(axes.T @ axes, J[:3] @ J[:3].T, atol=1e-12)
+    assert v.show_jac and v.show_ell
+
+
+def test_course_panel_in_the_browser_view_has_whole_labels(data):
+    sk = ikteach.load_asf(data / "asf" / "nycu_skeleton.asf", scale=0.4)
+    p = ReachPanel(sk, ikteach.load_amc(data / "amc" / "nycu_IK.amc", sk).pose(0), view="browser", precompute=0)
+    assert p.lam_w.description.startswith("λ (file units")
+    assert p.lam_w.style.description_width == "initial"  # the label takes its own width: never cut

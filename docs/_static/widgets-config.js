@@ -8,7 +8,9 @@
     // (the manager derives its files' folder from these AMD modules' URLs)
     window.require.config({ paths: {
       "@jupyter-widgets/html-manager/dist": here + "vendor/html-manager",
-      "@jupyter-widgets/html-manager": here + "vendor/html-manager/embed-amd"
+      "@jupyter-widgets/html-manager": here + "vendor/html-manager/embed-amd",
+      // the reach panel's 3D view is an anywidget: its AMD module, served by the site (no CDN)
+      "anywidget": here + "vendor/anywidget/index"
     } });
   }
 })();
