@@ -1,7 +1,7 @@
 """The classroom app: the reach panel as a stand-alone page, served by Voilà.
 
 ``ikteach app`` (or :func:`serve`) starts Voilà on a page — by default the one that ships with the
-package (``ikteach/app_page/reach.ipynb``: a title, three lines of help and the panel, nothing
+package (``ikteach/app_page/reach_page.json``, a notebook: a title, help and the panel, nothing
 else; it works from an installed wheel) — on ``127.0.0.1``, prints the URL once the server answers,
 and runs until Ctrl-C, which stops the server and exits with status 0. Voilà is an extra:
 ``pip install "ikteach[app]"``.
@@ -24,10 +24,12 @@ from __future__ import annotations
 
 import importlib.util
 import os
+import shutil
 import signal
 import socket
 import subprocess
 import sys
+import tempfile
 import threading
 import time
 import urllib.error
@@ -38,12 +40,14 @@ from types import FrameType
 
 from .errors import IKTeachError
 
-__all__ = ["DEFAULT_NOTEBOOK", "PAGE_DIR", "AppError", "default_notebook", "serve", "voila_command"]
+__all__ = ["DEFAULT_NOTEBOOK", "PAGE_DIR", "PAGE_NAME", "AppError", "default_notebook", "serve", "voila_command"]
 
 #: The folder of the packaged page and its Voilà template (package data).
 PAGE_DIR = Path(__file__).resolve().parent / "app_page"
-#: The page the app serves when none is given (in :data:`PAGE_DIR`).
-DEFAULT_NOTEBOOK = "reach.ipynb"
+#: The page the app serves when none is given: a notebook stored in :data:`PAGE_DIR` under this
+#: name (not ``.ipynb``: the wheel's notebooks are the course's); served as ``reach.ipynb``.
+DEFAULT_NOTEBOOK = "reach_page.json"
+PAGE_NAME = "reach.ipynb"
 #: Seconds a kernel may sit idle (no message either way) before the server shuts it down.
 CULL_IDLE_S = 600
 
@@ -55,8 +59,8 @@ class AppError(IKTeachError):
 
 
 def default_notebook() -> Path:
-    """The packaged classroom page, ``ikteach/app_page/reach.ipynb``; :class:`AppError` if the
-    installation lost it."""
+    """The packaged classroom page, ``ikteach/app_page/reach_page.json`` (a notebook); :class:`AppError`
+    if the installation lost it."""
     path = PAGE_DIR / DEFAULT_NOTEBOOK
     if not path.is_file():
         raise AppError(f"the classroom page {path} is missing from this installation of ikteach; reinstall it")
@@ -108,7 +112,7 @@ def server_env() -> dict[str, str]:
 def _answers(url: str) -> bool:
     try:
         with urllib.request.urlopen(url + "voila/static/extension.js", timeout=2) as r:  # noqa: S310 (local URL)
-            return 200 <= r.status < 500
+            return bool(200 <= r.status < 500)
     except urllib.error.HTTPError as exc:
         return exc.code < 500
     except (OSError, ValueError):
@@ -153,7 +157,12 @@ def serve(notebook: str | os.PathLike[str] | None = None, port: int = 8866, ip: 
     """
     if importlib.util.find_spec("voila") is None:
         raise AppError('Voilà is not installed: pip install "ikteach[app]"')
-    path = Path(notebook) if notebook is not None else default_notebook()
+    if notebook is None:
+        with tempfile.TemporaryDirectory(prefix="ikteach-app-") as tmp:
+            page = Path(tmp) / PAGE_NAME
+            shutil.copyfile(default_notebook(), page)
+            return serve(page, port, ip, open_browser, extra_args=extra_args, ready_timeout=ready_timeout)
+    path = Path(notebook)
     if not path.is_file():
         raise AppError(f"{path}: no such notebook")
     path = path.resolve()

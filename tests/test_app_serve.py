@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import signal
 import subprocess
 import sys
@@ -33,6 +34,7 @@ def test_default_page_ships_with_the_package() -> None:
     the panel; no exercise, no printed repr."""
     page = default_notebook()
     assert page.name == DEFAULT_NOTEBOOK and page.is_relative_to(Path(ikteach.__file__).parent)
+    assert not page.name.endswith(".ipynb")  # the wheel's .ipynb files are the course's notebooks
     nb = nbformat.read(page, as_version=4)
     code = [c.source for c in nb.cells if c.cell_type == "code"]
     assert len(code) == 1 and code[0].rstrip().endswith("panel"), code
@@ -95,3 +97,62 @@ def test_serve_prints_url_serves_the_notebook_and_stops_on_ctrl_c(tmp_path: Path
         if proc.poll() is None:
             proc.kill()
             proc.wait()
+
+
+def test_the_app_runs_from_an_installed_wheel(tmp_path: Path) -> None:
+    """A wheel of this checkout, installed into a fresh venv (dependencies from this environment):
+    it carries the page, the Voilà template, the view's JS/CSS and three.js's licence, and its
+    ``ikteach app``, started away from any checkout, serves the page."""
+    import sysconfig
+    import zipfile
+
+    repo = Path(__file__).resolve().parent.parent
+    out = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(tmp_path / "whl"),
+                          str(repo)], capture_output=True, text=True, timeout=900)
+    assert out.returncode == 0, out.stderr[-2000:]
+    wheel = next((tmp_path / "whl").glob("ikteach-*.whl"))
+    names = set(zipfile.ZipFile(wheel).namelist())
+    for need in ("ikteach/app_page/reach_page.json", "ikteach/app_page/voila/templates/ikteach/index.html.j2",
+                 "ikteach/app_page/voila/templates/ikteach/conf.json", "ikteach/viz/static/reach_view.bundle.js",
+                 "ikteach/viz/static/reach_view.css", "ikteach/viz/static/three.LICENSE"):
+        assert need in names, f"{need} is not in {wheel.name}"
+    venv = tmp_path / "v"
+    subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True, timeout=300)
+    site = Path(sysconfig.get_paths(vars={"base": str(venv), "platbase": str(venv)})["purelib"])
+    (site / "deps.pth").write_text(sysconfig.get_paths()["purelib"] + "\n")
+    # (no PYTHONPATH: a checkout on it would satisfy the install and win the import)
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH",) and not k.startswith("IKTEACH_")}
+    subprocess.run([str(venv / "bin" / "python"), "-m", "pip", "install", "-q", "--no-deps", str(wheel)],
+                   check=True, timeout=300, env=env)
+    env["PATH"] = f"{venv / 'bin'}{os.pathsep}{env.get('PATH', '')}"
+    # Voilà's own templates are data files of the environment the dependencies come from
+    env["JUPYTER_PATH"] = str(Path(sysconfig.get_paths()["data"]) / "share" / "jupyter")
+    proc = subprocess.Popen([str(venv / "bin" / "python"), "-m", "ikteach", "app", "--port", "0"], cwd=tmp_path, env=env,
+                            stdout=subprocess.PIPE, stderr=(tmp_path / "app.log").open("w"), stdin=subprocess.DEVNULL,
+                            text=True,
+                            start_new_session=True)
+    try:
+        try:
+            url = _url_from(proc)
+        except AssertionError as exc:
+            raise AssertionError(f"{exc}\n{(tmp_path / 'app.log').read_text()[-3000:]}") from None
+        with urllib.request.urlopen(url, timeout=180) as r:
+            page = r.read().decode()
+        assert "Reach for the target" in page
+        assert "cdn.jsdelivr.net/npm/@fortawesome" not in page, "the page links a CDN"
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGTERM)
+            proc.wait(30)
+
+
+def _url_from(proc: subprocess.Popen[str]) -> str:
+    deadline = time.monotonic() + 180
+    assert proc.stdout is not None
+    while time.monotonic() < deadline:
+        line = proc.stdout.readline()
+        if not line and proc.poll() is not None:
+            break
+        if "http://127.0.0.1:" in line:
+            return line[line.index("http://"):].split()[0]
+    raise AssertionError(f"ikteach app printed no URL (exit {proc.poll()})")
