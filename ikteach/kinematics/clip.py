@@ -28,14 +28,16 @@ BUDGET = 64 * 2**20  # bytes of world rotations and points per block
 
 def _times_axis(W: F64, axis: int, c: F64, s: F64, inplace: bool) -> F64:
     """``W · R(axis, θ)`` for ``W`` of shape ``(3, 3, n)``, with ``c = cos θ``, ``s = sin θ`` ``(n,)``
-    (in place when ``inplace``)."""
+    (in place when ``inplace``): column ``axis`` stays, the other two mix."""
     i, j = (axis + 1) % 3, (axis + 2) % 3
-    out = W if inplace else W.copy()
-    wi = W[:, i].copy()
-    out[:, i] *= c
-    out[:, i] += W[:, j] * s
-    out[:, j] *= c
-    out[:, j] -= wi * s
+    wi, wj = W[:, i], W[:, j]
+    if inplace:
+        out, wi = W, wi.copy()
+    else:
+        out = np.empty_like(W)
+        out[:, axis] = W[:, axis]
+    out[:, i] = wi * c + wj * s
+    out[:, j] = wj * c - wi * s
     return out
 
 
@@ -67,10 +69,12 @@ def block_points(sk: Skeleton, theta: F64) -> tuple[F64, F64]:
     for i in range(sk.n_bones):
         p = int(sk.parent[i])
         Wp = eye if p < 0 else W[p]
-        t = np.repeat(sk.offset[i][:, None], n, axis=1)
-        for axis, k in zip(sk.trans_axes[i], sk.trans_idx[i], strict=True):
-            t[int(axis)] += th[k]
-        start[i] = t if p < 0 else start[p] + _apply(Wp, t)
+        t: F64 = sk.offset[i]  # (3,), or (3, n) with translation DOF: t_i + τ_i
+        if len(sk.trans_idx[i]):
+            t = np.repeat(sk.offset[i][:, None], n, axis=1)
+            for axis, k in zip(sk.trans_axes[i], sk.trans_idx[i], strict=True):
+                t[int(axis)] += th[k]
+        start[i] = (t if t.ndim == 2 else t[:, None]) if p < 0 else start[p] + _apply(Wp, t)
         W.append(_world_rotation(sk, i, Wp, cos, sin))
         end[i] = start[i] + _apply(W[i], sk.vector[i])
     return start, end
