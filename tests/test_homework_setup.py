@@ -13,7 +13,7 @@ import pytest
 import ikteach
 from ikteach.course.setup import HOMEWORK_TARGET
 
-DATA = (Path(__file__).resolve().parent.parent / ".." / "shared" / "data").resolve()
+DATA = Path(__file__).resolve().parent / "data"  # course files ship here (CMU: mocap.cs.cmu.edu, NSF EIA-0196217)
 
 
 def test_shipped_files_match_their_recorded_sha256() -> None:
@@ -36,7 +36,7 @@ def test_homework_setup_is_the_homework() -> None:
     assert r.success and r.iterations == 13
 
 
-@pytest.mark.skipif(not (DATA / "asf" / "nycu_skeleton.asf").is_file(), reason="no ../shared/data")
+@pytest.mark.skipif(not (DATA / "asf" / "nycu_skeleton.asf").is_file(), reason="no tests/data/asf/nycu_skeleton.asf")
 def test_homework_setup_equals_course_setup_on_the_course_files(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setenv("IKTEACH_ASF", str(DATA / "asf" / "nycu_skeleton.asf"))
     monkeypatch.setenv("IKTEACH_AMC", str(DATA / "amc" / "nycu_IK.amc"))
