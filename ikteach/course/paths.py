@@ -2,7 +2,7 @@
 
 The course's first step is a shell command pasted at the repository root::
 
-    IKTEACH_ASF=../shared/data/asf/nycu_skeleton.asf jupyter lab notebooks/01_start_here.ipynb
+    IKTEACH_ASF=ikteach/data/homework/nycu_skeleton.asf jupyter lab notebooks/01_start_here.ipynb
 
 JupyterLab then starts the notebook's kernel in ``notebooks/``, so a path taken relative to the
 kernel's working folder points nowhere. A relative path is therefore tried, in this order, against
