@@ -192,3 +192,20 @@ def test_registry_and_methods() -> None:
     for name, rule in ik.SOLVERS.items():
         assert rule.__doc__, name  # every rule carries its equation
         assert rule(J, e, unused_param=1).shape == (5,), name  # and ignores parameters it does not use
+
+
+def test_damped_step3_fast_path_equals_the_formula() -> None:
+    """The driver's float fast path ``damped_step3`` is ``Jᵀ (J Jᵀ + d I)⁻¹ e``, written out in NumPy."""
+    rng = np.random.default_rng(3)
+    for n in (3, 7, 12, 40):
+        for d in (0.0, 1e-6, 0.01, 1.0):
+            J = rng.normal(size=(3, n))
+            e = rng.normal(size=3)
+            want = J.T @ np.linalg.solve(J @ J.T + d * np.eye(3), e)
+            got = S.damped_step3(J.tolist(), e.tolist(), d)
+            assert got is not None
+            np.testing.assert_allclose(got, want, rtol=1e-9, atol=1e-12 * np.abs(want).max())
+    # rank-deficient J with no damping: not positive definite, the caller falls back to NumPy
+    J = np.zeros((3, 5))
+    J[0, 0] = 1.0
+    assert S.damped_step3(J.tolist(), [1.0, 0.0, 0.0], 0.0) is None
