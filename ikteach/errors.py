@@ -35,32 +35,29 @@ class ParameterError(InputError):
     method, ...)."""
 
 
-class IKFileError(IKTeachError, ValueError):
+class _FileLocated(Exception):
+    """An error or warning about a place in a file: ``path:line: problem``."""
+
+    def __init__(self, path: str | Path | None, line: int | None, problem: str) -> None:
+        self.path = str(path) if path is not None else "<string>"
+        self.line = line
+        self.problem = problem
+        where = f"{self.path}:{line}" if line is not None else self.path
+        super().__init__(f"{where}: {problem}")
+
+
+class IKFileError(_FileLocated, IKTeachError, ValueError):
     """A motion-capture file (ASF, AMC, BVH) could not be read.
 
     Attributes: ``path`` (the file, or ``"<string>"``), ``line`` (1-based, or ``None`` when the
     problem is the whole file) and ``problem`` (what is wrong, in words).
     """
 
-    def __init__(self, path: str | Path | None, line: int | None, problem: str) -> None:
-        self.path = str(path) if path is not None else "<string>"
-        self.line = line
-        self.problem = problem
-        where = f"{self.path}:{line}" if line is not None else self.path
-        super().__init__(f"{where}: {problem}")
 
-
-class IKFileWarning(UserWarning):
+class IKFileWarning(_FileLocated, UserWarning):
     """A file was read, but something in it had to be assumed or repaired (a unit word where the
     format has a number, a bone missing from a frame, ...). Same attributes and message shape as
     :class:`IKFileError`: ``path:line: problem``."""
-
-    def __init__(self, path: str | Path | None, line: int | None, problem: str) -> None:
-        self.path = str(path) if path is not None else "<string>"
-        self.line = line
-        self.problem = problem
-        where = f"{self.path}:{line}" if line is not None else self.path
-        super().__init__(f"{where}: {problem}")
 
 
 class FrameIndexError(IKTeachError, IndexError):
