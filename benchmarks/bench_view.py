@@ -50,7 +50,9 @@ panel"""
 # In-page probes. `snap()` hashes the skeleton view's pixels (canvas read back / image drawn).
 PROBE = """
 window.__ik = {
-  el() { return document.querySelector('.ikteach-view canvas') || document.querySelector('.ikteach-skeleton img, img.ikteach-skeleton'); },
+  el() {
+    return document.querySelector('.ikteach-view canvas') || document.querySelector('img.ikteach-skeleton');
+  },
   snap() {
     const el = this.el(); if (!el) return '';
     const c = this.c || (this.c = document.createElement('canvas')); c.width = 96; c.height = 80;
@@ -177,8 +179,8 @@ def drag_rate(page: Any, browser_view: bool, seconds: float = 2.0) -> dict[str, 
     """Frames drawn, view changes and poses per second while dragging the ball (or the x slider)."""
     if browser_view:
         return dict(page.locator(".ikteach-view").first.evaluate(
-            """(v, ms) => { const p = v.__ikteach.targetScreen();
-                            return window.__ik.drive(v.querySelector('.ikteach-view-canvas'), p.x, p.y, -80, -50, ms); }""",
+            """(v, ms) => { const p = v.__ikteach.targetScreen(), el = v.querySelector('.ikteach-view-canvas');
+                            return window.__ik.drive(el, p.x, p.y, -80, -50, ms); }""",
             seconds * 1000))
     return dict(page.locator(".widget-slider:has(label:text-is('target x')) .noUi-handle").first.evaluate(
         """(h, ms) => { const r = h.getBoundingClientRect();
@@ -189,8 +191,8 @@ def drag_rate(page: Any, browser_view: bool, seconds: float = 2.0) -> dict[str, 
 def orbit_fps(page: Any, seconds: float = 2.0) -> float:
     """Frames drawn per second while the camera is dragged round (a move per animation frame)."""
     r = page.locator(".ikteach-view").first.evaluate(
-        """(v, ms) => { const c = v.querySelector('canvas').getBoundingClientRect();
-                        return window.__ik.drive(v.querySelector('canvas'), c.x + 8, c.y + c.height / 2, 200, 20, ms); }""",
+        """(v, ms) => { const el = v.querySelector('canvas'), c = el.getBoundingClientRect();
+                        return window.__ik.drive(el, c.x + 8, c.y + c.height / 2, 200, 20, ms); }""",
         seconds * 1000)
     return float(r["frames_per_s"])
 
@@ -237,12 +239,14 @@ def run_chain(label: str, env: dict[str, str], browser: Any, presses: int) -> di
             stop(srv)
     print(f"\n== {label}")
     for name, r in out.items():
-        print(f"  {name:10s} key->pixels median {r['median_ms'] or float('nan'):6.1f} ms  p90 {r['p90_ms'] or float('nan'):6.1f} ms"
+        med, p90 = r["median_ms"] or float("nan"), r["p90_ms"] or float("nan")
+        print(f"  {name:10s} key->pixels median {med:6.1f} ms  p90 {p90:6.1f} ms"
               f"  (n={r['n']})  drag: {r['pixel_changes_per_s']:5.1f} view changes/s, {r['poses_per_s']:5.1f} poses/s"
               + (f"  orbit {r['orbit_fps']:5.1f} fps" if "orbit_fps" in r else ""))
     b, m = out["browser"], out["matplotlib"]
     if b["p90_ms"] and m["p90_ms"]:
-        print(f"  ratio matplotlib/browser: median {m['median_ms'] / b['median_ms']:.1f}x, p90 {m['p90_ms'] / b['p90_ms']:.1f}x")
+        print(f"  ratio matplotlib/browser: median {m['median_ms'] / b['median_ms']:.1f}x, "
+              f"p90 {m['p90_ms'] / b['p90_ms']:.1f}x")
     return out
 
 

@@ -131,7 +131,8 @@ def _stop(proc: subprocess.Popen[bytes]) -> None:
 
 
 def serve(notebook: str | os.PathLike[str] | None = None, port: int = 8866, ip: str = "127.0.0.1",
-          open_browser: bool = False, *, extra_args: Sequence[str] = (), ready_timeout: float = 120.0) -> int:
+          open_browser: bool = False, *, extra_args: Sequence[str] = (), ready_timeout: float = 120.0,
+          cull_idle_s: int = CULL_IDLE_S) -> int:
     """Serve ``notebook`` (default :func:`default_notebook`) with Voilà until Ctrl-C.
 
     Parameters
@@ -149,6 +150,9 @@ def serve(notebook: str | os.PathLike[str] | None = None, port: int = 8866, ip: 
         More command-line options for Voilà (e.g. ``["--theme=dark"]``).
     ready_timeout
         Seconds to wait for the server to answer before giving up.
+    cull_idle_s
+        Seconds without activity after which a kernel is shut down (a tab closed without its
+        shutdown request reaching the server, a visitor gone).
 
     Returns
     -------
@@ -161,7 +165,8 @@ def serve(notebook: str | os.PathLike[str] | None = None, port: int = 8866, ip: 
         with tempfile.TemporaryDirectory(prefix="ikteach-app-") as tmp:
             page = Path(tmp) / PAGE_NAME
             shutil.copyfile(default_notebook(), page)
-            return serve(page, port, ip, open_browser, extra_args=extra_args, ready_timeout=ready_timeout)
+            return serve(page, port, ip, open_browser, extra_args=extra_args, ready_timeout=ready_timeout,
+                         cull_idle_s=cull_idle_s)
     path = Path(notebook)
     if not path.is_file():
         raise AppError(f"{path}: no such notebook")
@@ -171,7 +176,7 @@ def serve(notebook: str | os.PathLike[str] | None = None, port: int = 8866, ip: 
     url = _url(ip, port)
 
     # A session of its own, so that the terminal's Ctrl-C reaches only us and we stop Voilà once.
-    proc = subprocess.Popen(voila_command(path, port, ip, open_browser, extra_args),
+    proc = subprocess.Popen(voila_command(path, port, ip, open_browser, extra_args, cull_idle_s=cull_idle_s),
                             cwd=path.parent, env=server_env(), stdin=subprocess.DEVNULL, start_new_session=True)
 
     restore: signal.Handlers | None = None

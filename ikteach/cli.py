@@ -312,16 +312,18 @@ def _cmd_fk(args: argparse.Namespace) -> int:
 
 
 def _args_app(p: argparse.ArgumentParser) -> None:
-    p.add_argument("notebook", nargs="?", help="notebook to serve (default: the reach panel page that ships with ikteach)")
+    p.add_argument("notebook", nargs="?", help="notebook to serve (default: the reach panel page of ikteach)")
     p.add_argument("--port", type=int, default=8866, help="TCP port (default 8866; 0 picks a free one)")
     p.add_argument("--ip", default="127.0.0.1", help="address to listen on (default 127.0.0.1; 0.0.0.0: a classroom)")
     p.add_argument("--open", action="store_true", help="open the page in the default browser")
+    p.add_argument("--cull-idle", type=int, default=600, metavar="S",
+                   help="shut a kernel down after S seconds without activity (default 600)")
 
 
 def _cmd_app(args: argparse.Namespace) -> int:
     from .app import serve  # Voila is an extra: imported only here
 
-    return serve(args.notebook, port=args.port, ip=args.ip, open_browser=args.open)
+    return serve(args.notebook, port=args.port, ip=args.ip, open_browser=args.open, cull_idle_s=args.cull_idle)
 
 
 # -- reach / play (animations) --------------------------------------------------------------------

@@ -127,7 +127,8 @@ def test_the_app_runs_from_an_installed_wheel(tmp_path: Path) -> None:
     env["PATH"] = f"{venv / 'bin'}{os.pathsep}{env.get('PATH', '')}"
     # Voilà's own templates are data files of the environment the dependencies come from
     env["JUPYTER_PATH"] = str(Path(sysconfig.get_paths()["data"]) / "share" / "jupyter")
-    proc = subprocess.Popen([str(venv / "bin" / "python"), "-m", "ikteach", "app", "--port", "0"], cwd=tmp_path, env=env,
+    proc = subprocess.Popen([str(venv / "bin" / "python"), "-m", "ikteach", "app", "--port", "0"],
+                            cwd=tmp_path, env=env,
                             stdout=subprocess.PIPE, stderr=(tmp_path / "app.log").open("w"), stdin=subprocess.DEVNULL,
                             text=True,
                             start_new_session=True)

@@ -104,7 +104,8 @@ def check_method_switch(page: Any, panel: Any, timeout: float = 60.0) -> C.Reado
     before = C.read_readout(page)
     select.select_option(label=choice)
 
-    pose_before = panel.pose
+    # compare mode (the browser view's default) solves from the start pose, warm start from the pose shown
+    pose_before = panel.pose if panel.settings.get("warm_start", True) else panel.pose0
     panel.method_w.value = choice
     expected = C.Readout.from_result(panel.result)
     direct = C.Readout.from_result(C.direct_solve(panel, pose_before))

@@ -8,11 +8,13 @@ import time
 from typing import Any
 
 from . import contract as C
+from . import view as V
 from .conftest import Server, interactive_notebook
-from .reach import check_same_state, check_target_slider, wait_for_panel
+from .reach import check_method_switch, check_same_state, check_target_slider, wait_for_panel
 
 OPEN_TIMEOUT_S = 120
 RUN_TIMEOUT_S = 300
+MATPLOTLIB_PLAYER_CSS = "https://maxcdn.bootstrapcdn.com/font-awesome/4.4.0/css/font-awesome.min.css"
 
 
 def open_notebook(page: Any, lab: Server, name: str) -> None:
@@ -67,8 +69,39 @@ def test_lab_slider_moves_the_skeleton(lab: Server, page: Any, shoot: Any) -> No
     errors = page.locator(".jp-OutputArea-output[data-mime-type='application/vnd.jupyter.error']")
     assert errors.count() == 0, f"cells failed: {errors.first.inner_text()[:2000]}"
     check_same_state(page, panel)
+    frames = V.Frames(page)
     after = check_target_slider(page, panel, "x")
     page.locator(C.PANEL).first.scroll_into_view_if_needed()
     shoot(page, "lab-interactive", full_page=False)
     assert after.iterations >= 0
+    assert V.mode(page) == "live"
+
+    # after convergence, a method change still shows a new run (compare mode: from the start pose)
+    panel.solve()
+    switched = check_method_switch(page, panel)
+    assert switched.iterations > 0, f"the method change shows {switched}"
+
+    # drag the red ball: the view changes during the drag (before the release)
+    seen: list[str] = []
+
+    def during(_k: int) -> None:
+        page.wait_for_timeout(120)
+        seen.append(V.pixels(page))
+
+    before = V.pixels(page)
+    V.drag_target(page, 50, -40, steps=5, during=during)
+    assert len({before, *seen}) >= 5, f"the view changed in only {len(set(seen))} of 5 moves of the drag"
+
+    # orbit: the view turns without a message to the kernel
+    page.wait_for_timeout(800)
+    n0, px = frames.count(), V.pixels(page)
+    V.orbit(page, 150)
+    page.wait_for_timeout(300)
+    assert V.pixels(page) != px, "the orbit did not change the view"
+    assert frames.count() == n0, f"the orbit sent {frames.count() - n0} websocket frame(s) to the kernel"
+    shoot(page, "lab-after-drag-orbit", full_page=False)
+    # (known, not the panel's: matplotlib's to_jshtml() player in the notebook's animation cells links
+    # Font Awesome 4.4 from maxcdn; the site strips it in docs/conf.py, ikteach.to_html does not yet)
+    outside = [u for u in page.log.external_requests if u != MATPLOTLIB_PLAYER_CSS]
+    assert outside == [], f"JupyterLab asked outside hosts: {outside}"
     assert page.log.page_errors == [], f"uncaught exceptions in JupyterLab: {page.log.page_errors}"
