@@ -13,8 +13,8 @@ live=False`` (the kernel renders a PNG per change: the path the app used before)
 * **updates per second while dragging**: the browser view's red ball dragged for 2 s (a mouse move
   per frame): frames drawn and poses received from the kernel per second; the matplotlib path has
   no ball: its slider dragged the same way (it updates on release: 0 while dragging);
-* **orbit frame rate**: frames drawn per second while the camera is dragged round (browser view;
-  the matplotlib picture cannot be turned);
+* **orbit frame rate**: frames drawn per second while the camera is dragged round, a pointer move
+  per animation frame, no pixel read-back (browser view; the matplotlib picture cannot be turned);
 * **page weight** of notebook 07's site page, before and after (``--site-before``/``--site-after``:
   built sites; bytes of the page and of everything it loads).
 """
@@ -65,7 +65,7 @@ window.__ik = {
   // drive a drag from the page itself, one pointermove per animation frame (no driver round trip):
   // press at (x, y) on `target`, move along (dx, dy) for `ms`, release; count frames drawn, pixel
   // changes of the view and poses received from the kernel
-  drive(target, x, y, dx, dy, ms) {
+  drive(target, x, y, dx, dy, ms, look = true) {
     return new Promise((resolve) => {
       const v = document.querySelector('.ikteach-view');
       const f0 = v ? +v.dataset.frames : 0, a0 = v ? +(v.dataset.ack || 0) : 0;
@@ -76,7 +76,7 @@ window.__ik = {
       target.dispatchEvent(new MouseEvent('mousedown', opts(x, y)));
       const t0 = performance.now();
       const tick = (now) => {
-        const s = this.snap(); if (s !== last) { changes++; last = s; }
+        if (look) { const s = this.snap(); if (s !== last) { changes++; last = s; } }
         const f = ((now - t0) % 1000) / 1000, px = x + dx * f, py = y + dy * f;
         if (now - t0 < ms) {
           target.dispatchEvent(new PointerEvent('pointermove', opts(px, py)));
@@ -192,7 +192,7 @@ def orbit_fps(page: Any, seconds: float = 2.0) -> float:
     """Frames drawn per second while the camera is dragged round (a move per animation frame)."""
     r = page.locator(".ikteach-view").first.evaluate(
         """(v, ms) => { const el = v.querySelector('canvas'), c = el.getBoundingClientRect();
-                        return window.__ik.drive(el, c.x + 8, c.y + c.height / 2, 200, 20, ms); }""",
+                        return window.__ik.drive(el, c.x + 8, c.y + c.height / 2, 200, 20, ms, false); }""",
         seconds * 1000)
     return float(r["frames_per_s"])
 

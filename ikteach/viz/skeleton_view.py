@@ -57,7 +57,7 @@ class SkeletonView(anywidget.AnyWidget):
     segs = t.List(t.Int()).tag(sync=True)
     chain_bones = t.List(t.Int()).tag(sync=True)
     end_bone = t.Int(0).tag(sync=True)
-    points = t.List(t.Float()).tag(sync=True)
+    points: t.List[float] = t.List().tag(sync=True)  # floats (not validated one by one: this goes out on every solve)
     # the target sliders: the page listens to them (a person's moves, not the kernel's values) and
     # sets them while the ball is dragged; the kernel's own target is ``solved_target`` with ``gen``
     sliders = t.List(t.Instance(W.Widget)).tag(sync=True, **W.widget_serialization)

@@ -417,12 +417,14 @@ class ReachPanel:
             if ack is not None and self.mpl is None:
                 self.browser_view.ack = ack
             return None
+        # the pose first: its message acknowledges the page's request, so the page can send the next
+        # target while the readout, the curve and the player follow
+        self._show_pose(ack=ack, new_gen=new_gen)
         self._show_errors(res.history.error)
         n = len(res.history.error) - 1
         self._set_frames(n, n)
         note = "" if not from_start else "solved from the start pose (compare mode; tick warm start to continue)"
         self._write_readout(res, note)
-        self._show_pose(ack=ack, new_gen=new_gen)
         return res
 
     def set_target(self, x: float, y: float, z: float) -> IKResult | None:
