@@ -96,8 +96,8 @@ def make_controls(state: ReachState, unit: str, *, continuous: bool, browser: bo
                         layout=drop)
     step, lam, tol, max_iter = _texts(state, unit)
     box = W.Layout(width="auto")
-    warm = W.Checkbox(value=state.settings.warm_start, description="warm start (settings changes continue "
-                      "from the pose shown)", indent=False, layout=box)
+    warm = W.Checkbox(value=state.settings.warm_start, description="warm start (go on from the pose shown)",
+                      indent=False, layout=box)
     limits = W.Checkbox(value=state.settings.limits, description="joint limits", indent=False, layout=box)
     jac = W.Checkbox(value=False, description="J columns", indent=False, layout=box)
     ell = W.Checkbox(value=False, description="J Jᵀ ellipsoid", indent=False, layout=box)
