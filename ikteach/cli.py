@@ -362,7 +362,7 @@ def _args_reach(p: argparse.ArgumentParser) -> None:
 
 
 def _cmd_reach(args: argparse.Namespace) -> int:
-    from .course.setup import reachable_target
+    from .analysis.targets import reachable_target
     from .ik.solve import solve
     from .kinematics.chain import Chain, default_chain_bones
     from .viz.animate import animate_solve, save_animation

@@ -10,6 +10,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..kinematics.chain import Chain
+from ..kinematics.fk import forward_kinematics
 from ..kinematics.kernel import ChainKinematics
 from ..model.skeleton import Pose, Skeleton, theta_of
 
@@ -37,3 +38,16 @@ def random_reachable_targets(sk: Skeleton, pose: Pose | ArrayLike, chain: Chain,
     kin = ChainKinematics(chain, th)
     x, _ = kin.evaluate(Q, jac=False)
     return np.array(x[:, 0, :])
+
+
+def reachable_target(sk: Skeleton, pose: Pose, start: str, end: str, seed: int = 7,
+                     spread: float = 0.35) -> Array:
+    """One target the chain ``start → end`` surely reaches: the end point of ``end`` after a
+    seeded random change of the chain's angles (uniform in ``± spread`` radians, kept inside the
+    joint limits); length units of the skeleton."""
+    ch = Chain(sk, start=start, end=end)
+    rng = np.random.default_rng(seed)
+    th = np.array(pose.theta)
+    q = th[ch.dof] + rng.uniform(-spread, spread, ch.n_dof)
+    th[ch.dof] = np.clip(q, ch.lower, ch.upper)
+    return np.array(forward_kinematics(sk, th).end_of(end))

@@ -16,13 +16,13 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
+from ..analysis.targets import reachable_target
 from ..errors import ParameterError
 from ..io.amc import load_amc
 from ..io.asf import load_asf
 from ..io.bundled import default_paths, load_default
 from ..io.bvh import load_bvh
 from ..kinematics.chain import Chain, default_chain_bones
-from ..kinematics.fk import forward_kinematics
 from ..model.skeleton import Motion, Pose, Skeleton
 from .paths import course_file
 
@@ -58,18 +58,6 @@ class CourseSetup:
 def default_bones(sk: Skeleton) -> tuple[str, str]:
     """``lowerback → rfingers`` when the skeleton has them, else the deepest bone's branch from the root's child."""
     return default_chain_bones(sk)
-
-
-def reachable_target(sk: Skeleton, pose: Pose, start: str, end: str, seed: int = 7,
-                     spread: float = 0.35) -> NDArray[np.float64]:
-    """A target the chain can surely reach: the end point after a seeded random change of the
-    chain's angles (``spread`` radians, kept inside the joint limits)."""
-    ch = Chain(sk, start=start, end=end)
-    rng = np.random.default_rng(seed)
-    th = np.array(pose.theta)
-    q = th[ch.dof] + rng.uniform(-spread, spread, ch.n_dof)
-    th[ch.dof] = np.clip(q, ch.lower, ch.upper)
-    return forward_kinematics(sk, th).end_of(end).copy()
 
 
 def _env_number(var: str, default: float) -> float:
