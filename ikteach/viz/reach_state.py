@@ -23,6 +23,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ..analysis.targets import reachable_target
 from ..errors import IKTeachError, ParameterError, TargetError
 from ..ik.batch import solve_batch
 from ..ik.result import IKResult
@@ -32,7 +33,7 @@ from ..kinematics.chain import Chain, default_chain_bones
 from ..kinematics.fk import forward_kinematics
 from ..model.skeleton import Pose, Skeleton
 
-__all__ = ["GridSolves", "ReachSettings", "ReachState", "fmt_number", "joint_points", "reachable_target"]
+__all__ = ["GridSolves", "ReachSettings", "ReachState", "fmt_number", "joint_points"]
 
 Array = NDArray[np.float64]
 ParamKey = Literal["method", "step", "lam", "tol", "max_iter"]
@@ -47,18 +48,6 @@ def fmt_number(v: float) -> str:
     if v == int(v) and abs(v) < 1e15:
         return str(int(v))
     return f"{v:.4g}"
-
-
-def reachable_target(sk: Skeleton, pose: Pose, start: str, end: str, seed: int = 7,
-                     spread: float = 0.35) -> Array:
-    """A target the chain can surely reach: the end point after a seeded random change of the
-    chain's angles (``spread`` radians, kept inside the joint limits)."""
-    ch = Chain(sk, start=start, end=end)
-    rng = np.random.default_rng(seed)
-    th = np.array(pose.theta)
-    q = th[ch.dof] + rng.uniform(-spread, spread, ch.n_dof)
-    th[ch.dof] = np.clip(q, ch.lower, ch.upper)
-    return np.array(forward_kinematics(sk, th).end_of(end))
 
 
 def joint_points(sk: Skeleton, theta: ArrayLike) -> Array:
