@@ -163,7 +163,8 @@ def test_capstone_with_the_reference_solutions(tmp_path: Path, monkeypatch: pyte
 #: notebooks held to the reading rules (the other notebooks' owners add theirs)
 READABLE = ["01_start_here", "02_skeletons_and_fk", "03_deriving_the_jacobian",
             "04_pseudoinverse_variants", "05_step_size", "06_singularities_and_damping",
-            "07_interactive_reaching", "08_whole_body", "09_benchmark_table", "10_common_mistakes", "11_homework_reproduced"]
+            "07_interactive_reaching", "08_whole_body", "09_benchmark_table", "10_common_mistakes",
+            "11_homework_reproduced"]
 
 
 @pytest.mark.parametrize("stem", READABLE)
