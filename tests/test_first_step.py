@@ -73,8 +73,6 @@ def test_pasted_homework_command_runs_notebook_1_from_the_repository_root(tmp_pa
     """The command notebook 1 prints, run by bash at the repository root with ``jupyter lab``
     swapped for ``jupyter nbconvert --execute`` (which, like JupyterLab, starts the kernel in
     ``notebooks/``): every cell runs, on the homework files."""
-    if not DATA.is_dir():
-        pytest.skip(f"course data not found at {DATA}")
     command = dict(printed_commands())["notebooks/01_start_here.ipynb"]
     assert command.split()[-1] == "notebooks/01_start_here.ipynb"
     run = command.replace("jupyter lab ", f"{shlex.quote(sys.executable)} -m jupyter nbconvert --to notebook "
@@ -170,11 +168,9 @@ def test_bad_numbers_in_the_variables_are_parameter_errors(monkeypatch: pytest.M
 
 
 def test_the_app_started_at_the_root_with_the_printed_variables_loads_the_homework(tmp_path: Path) -> None:
-    """``IKTEACH_ASF=../shared/… ikteach app NB`` at the repository root: Voilà runs the kernel in
+    """``IKTEACH_ASF=ikteach/data/homework/… ikteach app NB`` at the repository root: Voilà runs the kernel in
     the notebook's folder, the relative paths still name the homework files."""
     pytest.importorskip("voila")
-    if not DATA.is_dir():
-        pytest.skip(f"course data not found at {DATA}")
     import signal
     import socket
     import time
