@@ -6,17 +6,11 @@ import time
 from typing import Any
 
 from . import contract as C
+from .view import wait
 
 
-def _wait(cond: Any, timeout: float, what: str, interval: float = 0.2) -> Any:
-    deadline = time.monotonic() + timeout
-    while True:
-        value = cond()
-        if value:
-            return value
-        if time.monotonic() > deadline:
-            raise AssertionError(f"timed out after {timeout:g} s waiting for {what}")
-        time.sleep(interval)
+def _wait(cond: Any, timeout: float, what: str) -> Any:
+    return wait(cond, timeout, what, interval=0.2)
 
 
 def figure_pixels(page: Any) -> bytes:
