@@ -138,12 +138,7 @@ def test_app_page_and_interaction(classroom: Server, page: Any, shoot: Any) -> N
     assert abs(xs - panel.x.value) > 0.5 * panel.x.step, "the x slider did not follow the ball"
 
     # orbit: the view turns, no message to the kernel
-    page.wait_for_timeout(500)
-    n0, px0 = frames.count(), V.pixels(page)
-    V.orbit(page, 150)
-    page.wait_for_timeout(300)
-    assert V.pixels(page) != px0, "the orbit did not change the view"
-    assert frames.count() == n0, f"the orbit sent {frames.count() - n0} websocket frame(s) to the kernel"
+    V.check_orbit_stays_in_browser(page, frames, settle_ms=500)
     shoot(page, "app-after", full_page=True)
     assert page.log.external_requests == [], f"requests to outside hosts: {page.log.external_requests}"
     assert page.log.page_errors == [], f"uncaught exceptions in the app: {page.log.page_errors}"

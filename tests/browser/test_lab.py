@@ -93,12 +93,7 @@ def test_lab_slider_moves_the_skeleton(lab: Server, page: Any, shoot: Any) -> No
     assert len({before, *seen}) >= 5, f"the view changed in only {len(set(seen))} of 5 moves of the drag"
 
     # orbit: the view turns without a message to the kernel
-    page.wait_for_timeout(800)
-    n0, px = frames.count(), V.pixels(page)
-    V.orbit(page, 150)
-    page.wait_for_timeout(300)
-    assert V.pixels(page) != px, "the orbit did not change the view"
-    assert frames.count() == n0, f"the orbit sent {frames.count() - n0} websocket frame(s) to the kernel"
+    V.check_orbit_stays_in_browser(page, frames, settle_ms=800)
     shoot(page, "lab-after-drag-orbit", full_page=False)
     # (known, not the panel's: matplotlib's to_jshtml() player in the notebook's animation cells links
     # Font Awesome 4.4 from maxcdn; the site strips it in docs/conf.py, ikteach.to_html does not yet)

@@ -80,6 +80,17 @@ class Frames:
         return len(self.sent)
 
 
+def check_orbit_stays_in_browser(page: Any, frames: Frames, settle_ms: int) -> None:
+    """Orbit the view (after ``settle_ms`` for pending replies): the pixels change and the page
+    sends no websocket frame to the kernel."""
+    page.wait_for_timeout(settle_ms)
+    n0, px = frames.count(), pixels(page)
+    orbit(page, 150)
+    page.wait_for_timeout(300)
+    assert pixels(page) != px, "the orbit did not change the view"
+    assert frames.count() == n0, f"the orbit sent {frames.count() - n0} websocket frame(s) to the kernel"
+
+
 def cut_or_hidden(page: Any, root: str) -> list[str]:
     """Texts in ``root`` that are cut (text wider than its box) or stick out of the window."""
     return list(page.evaluate(
