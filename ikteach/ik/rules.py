@@ -168,7 +168,8 @@ def pinv(J: Array, e: Array, *, tol: float = 1e-6, **_: object) -> Array:
     """
     U, s, Vt = np.linalg.svd(J, full_matrices=False)
     s_inv: Array = np.where(s > tol, 1.0 / np.where(s > tol, s, 1.0), 0.0)
-    return Vt.T @ (s_inv * (U.T @ e))
+    dtheta: Array = Vt.T @ (s_inv * (U.T @ e))
+    return dtheta
 
 
 def pinv_matrix(J: Array, tol: float = 1e-6) -> Array:
@@ -234,7 +235,8 @@ def dls_svd(J: Array, e: Array, *, lam: float = 0.1, **_: object) -> Array:
     """The SVD form of :func:`dls`: ``Σ σ_i/(σ_i² + λ²) v_i u_iᵀ e`` (same numbers)."""
     U, s, Vt = np.linalg.svd(J, full_matrices=False)
     gain: Array = s / (s * s + lam * lam)
-    return Vt.T @ (gain * (U.T @ e))
+    dtheta: Array = Vt.T @ (gain * (U.T @ e))
+    return dtheta
 
 
 def _clamp_max_abs(w: Array, d: float) -> Array:

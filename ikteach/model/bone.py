@@ -48,7 +48,8 @@ class Bone:
     @property
     def vector(self) -> NDArray[np.float64]:
         """``length · direction``: the bone in the global rest frame."""
-        return self.length * np.asarray(self.direction, dtype=float)
+        v: NDArray[np.float64] = self.length * np.asarray(self.direction, dtype=float)
+        return v
 
     @property
     def C(self) -> NDArray[np.float64]:

@@ -46,12 +46,13 @@ from .reach_state import PARAM_KEYS, ParamKey, ReachState, fmt_number
 __all__ = ["MESSAGE_CLASS", "READOUT_CLASS", "ReachPanel", "default_chain_bones", "error_curve_svg", "fmt_number"]
 
 ViewName = Literal["browser", "matplotlib"]
+_VIEWS: tuple[str, ...] = ("browser", "matplotlib")
 
 
 def _choose_view(view: ViewName | None, live: bool | None) -> ViewName:
     if view is None:
         return "matplotlib" if live is not None or is_ipympl() else "browser"
-    if view not in ("browser", "matplotlib"):
+    if view not in _VIEWS:  # a caller without type checking may pass anything
         from ..errors import ParameterError
 
         raise ParameterError(f"view must be 'browser' or 'matplotlib', got {view!r}")

@@ -66,14 +66,16 @@ def pinv_svd(J: Array, tol: float) -> Array:
 
 def right_pinv(J: Array) -> Array:
     """``Jᵀ (J Jᵀ)⁻¹``."""
-    return J.T @ np.linalg.inv(J @ J.T)
+    J_plus: Array = J.T @ np.linalg.inv(J @ J.T)
+    return J_plus
 
 
 # notebook 5
 def clamp_error(e: Array, d_max: float) -> Array:
     """``e · min(1, d_max / |e|)``."""
     n = float(np.linalg.norm(e))
-    return np.asarray(e, float) * (d_max / n if n > d_max else 1.0)
+    clamped: Array = np.asarray(e, float) * (d_max / n if n > d_max else 1.0)
+    return clamped
 
 
 def backtracking_step(f: Callable[[float], float], s0: float) -> float:

@@ -36,7 +36,8 @@ def central_difference(f, q: Array, h: float) -> Array:  # type: ignore[no-untyp
 
 def update_degrees(theta_deg: Array, dtheta_rad: Array) -> Array:
     """``theta_deg + degrees(dtheta_rad)``."""
-    return np.asarray(theta_deg, dtype=float) + np.degrees(dtheta_rad)
+    theta: Array = np.asarray(theta_deg, dtype=float) + np.degrees(dtheta_rad)
+    return theta
 
 
 # notebook 8 ---------------------------------------------------------------------------------------
