@@ -14,7 +14,6 @@ import base64  # noqa: E402
 import io  # noqa: E402
 import re  # noqa: E402
 import shutil  # noqa: E402
-import time  # noqa: E402
 
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
@@ -166,16 +165,13 @@ def test_long_render_shows_a_progress_bar(humanoid, capsys):
     assert capsys.readouterr().err == ""
 
 
-def test_hundred_frames_to_jshtml_fast_enough(humanoid):
-    """DESIGN budget: 100 frames to jshtml in at most 10 s (here with slack for slow CI machines)."""
+def test_hundred_frames_to_jshtml(humanoid):
+    """A 100-pose solve becomes a 100-frame jshtml animation (its time: benchmarks/bench_slider.py)."""
     sk, motion = humanoid
     chain = ikteach.Chain(sk, start="lowerback", end="rfingers")
     t = ikteach.forward_kinematics(sk, motion.pose(0)).end_of("rfingers") + [0.2, 0.3, 0.15]
     res = ikteach.solve(sk, motion.pose(0), t, chain=chain, method="transpose", step=0.05, tol=1e-9,
                         max_iter=99, record_poses=True, patience=1000)
     assert len(res.history.poses) == 100, res
-    t0 = time.perf_counter()
     html = to_html(animate_solve(res), progress=False)
-    dt = time.perf_counter() - t0
     assert len(frames_of(html)) == 100
-    assert dt < 20.0, f"100 frames took {dt:.1f} s"

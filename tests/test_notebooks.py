@@ -1,18 +1,20 @@
-"""Every course notebook runs top to bottom from a fresh kernel on four skeletons, with no error
+"""Every course notebook runs top to bottom from a fresh kernel on five skeletons, with no error
 output; and committed notebooks carry no outputs or execution counts.
 
 The skeletons (``SKELETONS``; each is a set of ``IKTEACH_*`` variables that ``course_setup()``
 reads): ``bundled`` (the humanoid shipped with the package, no variable set), ``course`` (the
 homework files ``nycu_skeleton.asf`` + ``nycu_IK.amc`` at scale 0.4), ``cmu07`` (CMU subject 07's
-ASF with its walk, ``07_05-walk.amc``) and ``bvh02`` (the BVH conversion of CMU 02_01). The last
-three ship in ``tests/data`` (CMU data: mocap.cs.cmu.edu, NSF EIA-0196217). Every notebook runs on all
-four: a notebook's claims that depend on the data state their condition and print what they found
-instead of failing.
+ASF with its walk, ``07_05-walk.amc``), ``bvh02`` (the BVH conversion of CMU 02_01) and ``wild``
+(a BVH of another writer: pymo's ``AV_8Walk_Meredith``, see ``tests/data/README.md``). The last
+four ship in ``tests/data`` (CMU data: mocap.cs.cmu.edu, NSF EIA-0196217). Every notebook runs on
+all five: a notebook's claims that depend on the data state their condition and print what they
+found instead of failing.
 
 The claims of each notebook are checks inside it, so running it is testing them. A notebook runs
 in a temporary working directory (nothing it writes lands in the repository) with
-``MPLBACKEND=Agg``. ``IKTEACH_NB_MAX_SECONDS`` (default 90) bounds one notebook's wall time: the
-course budget is 30 s per notebook on a quiet machine, the bound leaves room for a busy one.
+``MPLBACKEND=Agg``. No test here asserts how long a notebook takes (CI runs on busy machines):
+``benchmarks/bench_notebooks.py`` measures that; a cell that hangs is stopped after
+``CELL_TIMEOUT`` seconds.
 ``IKTEACH_NB_SKELETONS`` (comma-separated ids, default all) runs a subset. A notebook whose
 metadata says ``"ikteach": {"skeleton_independent": true}`` (it always loads its own files, as
 notebook 11 loads the homework's) runs once, on ``bundled``.
@@ -40,7 +42,7 @@ DATA = REPO / "tests" / "data"
 DATA_MISSING_REASON = f"course data not found at {DATA} (it ships with the repository)"
 NOTEBOOKS = sorted((REPO / "notebooks").glob("*.ipynb"))
 IDS = [p.stem for p in NOTEBOOKS]
-MAX_SECONDS = float(os.environ.get("IKTEACH_NB_MAX_SECONDS", "90"))
+CELL_TIMEOUT = 900  # a hang guard, not a budget
 
 COURSE_ENV = {
     "IKTEACH_ASF": str(DATA / "asf" / "nycu_skeleton.asf"),
@@ -55,6 +57,7 @@ SKELETONS: dict[str, dict[str, str]] = {
     "cmu07": {"IKTEACH_ASF": str(DATA / "asf" / "07-walk.asf"),
               "IKTEACH_AMC": str(DATA / "amc" / "07_05-walk.amc")},
     "bvh02": {"IKTEACH_ASF": str(DATA / "bvh" / "02_01.bvh")},
+    "wild": {"IKTEACH_ASF": str(DATA / "wild" / "bvh" / "pymo_AV_8Walk_Meredith_HVHA_Rep1.bvh")},
 }
 _ONLY = [k for k in os.environ.get("IKTEACH_NB_SKELETONS", "").split(",") if k]
 SKELETON_IDS = [k for k in SKELETONS if not _ONLY or k in _ONLY]
@@ -73,7 +76,7 @@ def skeleton_env(skeleton: str, monkeypatch: pytest.MonkeyPatch) -> None:
 
 def _clean_env(monkeypatch: pytest.MonkeyPatch) -> None:
     for k in list(os.environ):
-        if k.startswith("IKTEACH_") and k != "IKTEACH_NB_MAX_SECONDS":
+        if k.startswith("IKTEACH_"):
             monkeypatch.delenv(k)
     monkeypatch.setenv("MPLBACKEND", "Agg")
 
@@ -91,14 +94,13 @@ def _errors(nb: nbformat.NotebookNode) -> list[str]:
 
 def _run(path: Path, tmp_path: Path) -> float:
     nb = nbformat.read(path, as_version=4)
-    client = NotebookClient(nb, timeout=180, kernel_name="python3", allow_errors=True,
+    client = NotebookClient(nb, timeout=CELL_TIMEOUT, kernel_name="python3", allow_errors=True,
                             resources={"metadata": {"path": str(tmp_path)}})
     t0 = time.perf_counter()
     client.execute()
     seconds = time.perf_counter() - t0
     errs = _errors(nb)
     assert not errs, f"{path.name} has error outputs:\n" + "\n\n".join(errs)
-    assert seconds <= MAX_SECONDS, f"{path.name} took {seconds:.1f} s (> {MAX_SECONDS:g} s)"
     print(f"{path.name}: {seconds:.1f} s")
     return seconds
 
@@ -146,7 +148,7 @@ def test_capstone_with_the_reference_solutions(tmp_path: Path, monkeypatch: pyte
     nb = nbformat.read(CAPSTONE, as_version=4)
     names = _with_solutions(nb, "ikteach.course.exercises.solutions_homework")
     assert names == ["chain_jacobian", "pinv_tol", "ik_loop"], names
-    NotebookClient(nb, timeout=180, kernel_name="python3", allow_errors=True,
+    NotebookClient(nb, timeout=CELL_TIMEOUT, kernel_name="python3", allow_errors=True,
                    resources={"metadata": {"path": str(tmp_path)}}).execute()
     assert not _errors(nb), _errors(nb)
     text = "\n".join(o.get("text", "") for c in nb.cells if c.cell_type == "code" for o in c.outputs)

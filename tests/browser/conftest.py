@@ -17,6 +17,8 @@ reason, except with ``IKTEACH_REQUIRE_BROWSER=1`` (CI), where a missing tool or 
 
 from __future__ import annotations
 
+import contextlib
+import fcntl
 import json
 import os
 import secrets
@@ -254,25 +256,45 @@ def docs_out_of_date() -> str | None:
     return f"{newer[:3]} changed since the site was built" if newer else None
 
 
+@contextlib.contextmanager
+def _docs_lock() -> Iterator[None]:
+    """An exclusive lock on ``docs/_build/.build.lock`` (held while one worker checks and builds)."""
+    lock = DOCS_HTML.parent / ".build.lock"
+    lock.parent.mkdir(parents=True, exist_ok=True)
+    with lock.open("w") as fh:
+        fcntl.flock(fh, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(fh, fcntl.LOCK_UN)
+
+
+def _build_docs_if_needed(tmp_path_factory: pytest.TempPathFactory) -> None:
+    why = docs_out_of_date()
+    if why is None:
+        return
+    try:
+        import myst_nb  # noqa: F401
+        import sphinx  # noqa: F401
+    except ImportError:
+        unavailable(f"the docs need building ({why}) but Sphinx/myst-nb are not installed "
+                    '(pip install -e ".[docs]")')
+    log = tmp_path_factory.mktemp("docs-build") / "sphinx.log"
+    with log.open("wb") as out:
+        proc = subprocess.run([sys.executable, *DOCS_BUILD_CMD], cwd=REPO, stdout=out, stderr=subprocess.STDOUT,
+                              stdin=subprocess.DEVNULL, timeout=1500, check=False)
+    if proc.returncode != 0:
+        tail = "\n".join(log.read_text(errors="replace").splitlines()[-40:])
+        pytest.fail(f"building the docs ({why}) failed with exit {proc.returncode}:\n{tail}", pytrace=False)
+
+
 @pytest.fixture(scope="session")
 def docs_site(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
     """Base URL (ending in ``/``) of the built site, served locally. The site is built first
-    (``python -m sphinx -W -b html docs docs/_build/html``) when it is missing or out of date."""
-    why = docs_out_of_date()
-    if why is not None:
-        try:
-            import myst_nb  # noqa: F401
-            import sphinx  # noqa: F401
-        except ImportError:
-            unavailable(f"the docs need building ({why}) but Sphinx/myst-nb are not installed "
-                        '(pip install -e ".[docs]")')
-        log = tmp_path_factory.mktemp("docs-build") / "sphinx.log"
-        with log.open("wb") as out:
-            proc = subprocess.run([sys.executable, *DOCS_BUILD_CMD], cwd=REPO, stdout=out, stderr=subprocess.STDOUT,
-                                  stdin=subprocess.DEVNULL, timeout=1500, check=False)
-        if proc.returncode != 0:
-            tail = "\n".join(log.read_text(errors="replace").splitlines()[-40:])
-            pytest.fail(f"building the docs ({why}) failed with exit {proc.returncode}:\n{tail}", pytrace=False)
+    (``python -m sphinx -W -b html docs docs/_build/html``) when it is missing or out of date: by
+    one pytest-xdist worker at a time (a file lock), so the workers share one build."""
+    with _docs_lock():
+        _build_docs_if_needed(tmp_path_factory)
     port = free_port()
     url = f"http://127.0.0.1:{port}/"
     server = start_server([sys.executable, "-m", "http.server", str(port), "--bind", "127.0.0.1"], url,
