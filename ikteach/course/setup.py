@@ -24,6 +24,7 @@ from ..io.bundled import default_paths, load_default
 from ..io.bvh import load_bvh
 from ..kinematics.chain import Chain, default_chain_bones
 from ..model.skeleton import Motion, Pose, Skeleton
+from .chain_choice import chain_note
 from .paths import course_file
 
 HOMEWORK_TARGET = (-0.0692501, 3.85358, -1.63441)
@@ -43,6 +44,8 @@ class CourseSetup:
     asf: str
     amc: str | None
     homework: bool
+    #: which end (and start) bone the chain took, why, and how to choose another
+    chain_note: str = ""
 
     @property
     def chain(self) -> Chain:
@@ -53,6 +56,10 @@ class CourseSetup:
         files = Path(self.asf).name + (" + " + Path(self.amc).name if self.amc else "")
         return (f"CourseSetup({files}, scale {self.scale:g}, {self.start} → {self.end}, target ({t}),"
                 f" {self.motion.n_frames} frames)")
+
+    def __str__(self) -> str:
+        """The one-line summary, then the chain note (what ``print(c)`` shows)."""
+        return repr(self) + (f"\n{self.chain_note}" if self.chain_note else "")
 
 
 def default_bones(sk: Skeleton) -> tuple[str, str]:
@@ -111,8 +118,8 @@ def course_setup() -> CourseSetup:
     frame = int(_env_number("IKTEACH_FRAME", 0))
     pose = motion.pose(min(frame, motion.n_frames - 1))
     start, end = default_bones(sk)
-    start = os.environ.get("IKTEACH_START") or start
-    end = os.environ.get("IKTEACH_END") or end
+    env_start, env_end = os.environ.get("IKTEACH_START"), os.environ.get("IKTEACH_END")
+    start, end = env_start or start, env_end or end
     sk.index(start)
     sk.index(end)
     homework = (Path(asf).name == "nycu_skeleton.asf" and abs(scale - 0.4) < 1e-12
@@ -124,4 +131,5 @@ def course_setup() -> CourseSetup:
         target = np.array(HOMEWORK_TARGET)
     else:
         target = reachable_target(sk, pose, start, end)
-    return CourseSetup(sk, motion, pose, start, end, target, scale, asf, amc, homework)
+    note = chain_note(sk, start, end, bool(env_start), bool(env_end))
+    return CourseSetup(sk, motion, pose, start, end, target, scale, asf, amc, homework, note)
