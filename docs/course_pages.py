@@ -88,11 +88,11 @@ def solution_for(name: str, check: Callable[..., Any], pool: list[Callable[..., 
                  module: str = "") -> Callable[..., Any] | None:
     """The reference solution ``check`` accepts, tried in this order: the same name without
     ``check_``; functions of the solutions module named after the checker's module
-    (``exercises.homework`` → ``solutions_homework``); functions sharing a word of the name
+    (``exercises.homework_pinv`` → ``solutions_homework``); functions sharing a word of the name
     (``check_homework_pinv`` → ``pinv_tol``); then the rest."""
     stem = name.removeprefix("check_")
     words = set(stem.split("_"))
-    suffix = module.rsplit(".", 1)[-1]
+    suffix = module.rsplit(".", 1)[-1].split("_")[0]  # exercises.homework_pinv → homework
 
     def rank(fn: Callable[..., Any]) -> tuple[int, int, int]:
         same_module = fn.__module__.endswith(f"solutions_{suffix}")

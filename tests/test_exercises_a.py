@@ -21,12 +21,12 @@ import pytest
 from ikteach import Rx, Ry, Rz
 from ikteach.course import exercises as X
 from ikteach.course.exercises import _check
-from ikteach.course.exercises import homework as HW
+from ikteach.course.exercises import homework_jacobian as HJ
 from ikteach.course.exercises import jacobian as JAC
 from ikteach.course.exercises import solutions as S
 from ikteach.course.exercises import solutions_homework as SH
 
-MODULES = [Path(m.__file__) for m in (_check, JAC, HW)] + [
+MODULES = [Path(m.__file__) for m in (_check, JAC)] + [
     Path(_check.__file__).with_name(f"{n}.py") for n in ("fk", "pinv", "step")]
 
 
@@ -72,6 +72,11 @@ def _svd_bug(J, tol):  # V Σ⁺ U: the missing transpose
 def _svd_no_tol(J, tol):
     U, s, Vt = _svd_parts(J)
     return Vt.T @ np.diag(1 / s) @ U.T
+
+
+def _svd_sigma_squared(J, tol):
+    U, s, Vt = _svd_parts(J)
+    return Vt.T @ np.diag(np.where(s**2 > tol, 1 / s, 0.0)) @ U.T
 
 
 def _svd_sigma(J, tol):
@@ -159,15 +164,15 @@ def _jac_three_per_bone(sk, theta, chain):
 
 
 def R_COLUMNS(sk, th, ch):  # the report's axes: columns of R = W_p C M
-    return HW._with_axes(sk, th, ch, "R")
+    return HJ.wrong_jacobian(sk, th, ch, "R")
 
 
 def W_COLUMNS(sk, th, ch):
-    return HW._with_axes(sk, th, ch, "W")
+    return HJ.wrong_jacobian(sk, th, ch, "W")
 
 
 def BONE_LEVER(sk, th, ch):
-    return HW._with_axes(sk, th, ch, "R", "bone")
+    return HJ.wrong_jacobian(sk, th, ch, lever_to="bone")
 
 
 Wrong = list[tuple[Callable[..., Any], str]]
@@ -239,6 +244,8 @@ WRONG: dict[str, tuple[Callable[..., Any], Callable[..., Any], Wrong]] = {
         (_svd_bug, "you forgot the transpose: V Σ⁺ U"),
         (lambda J, tol: np.linalg.pinv(J, rcond=tol), "your cut-off is relative"),
         (_svd_no_tol, "set 1/σ to 0 for σ ≤ tol"),
+        (_svd_sigma_squared, "mistake 12"),
+        (lambda J, tol: J.T @ np.linalg.inv(J @ J.T), "mistake 11"),
         (_svd_sigma, "Σ⁺ holds 1/σ_i, not σ_i"),
         (_svd_tol_sigma, "Σ⁺ holds 1/σ_i, not σ_i"),
         (lambda J, tol: 2 * S.pinv_svd(J, tol), "your J⁺ differs from V Σ⁺ Uᵀ"),
@@ -247,8 +254,9 @@ WRONG: dict[str, tuple[Callable[..., Any], Callable[..., Any], Wrong]] = {
         (_raises_runtime, "raised RuntimeError"),
     ]),
     "right_pinv": (X.check_right_pinv, S.right_pinv, [
-        (lambda J: np.linalg.inv(J.T @ J) @ J.T, "(JᵀJ)⁻¹Jᵀ is for tall J"),
+        (lambda J: np.linalg.inv(J.T @ J) @ J.T, "mistake 5"),  # refused, NaN or off: LAPACK decides
         (lambda J: J.T @ J, "n × n matrix"),
+        (lambda J: J.T / np.linalg.norm(J) ** 2, "should be the"),
         (_normal_exactly_singular, "J Jᵀ"),
         (lambda J: np.full((J.shape[1], J.shape[0]), np.nan), "your result has NaN or inf: (JᵀJ)⁻¹Jᵀ"),
         (_right_plus_nullspace, "your matrix differs from Jᵀ (J Jᵀ)⁻¹"),
@@ -281,11 +289,12 @@ WRONG: dict[str, tuple[Callable[..., Any], Callable[..., Any], Wrong]] = {
     "homework_pinv": (X.check_homework_pinv, SH.pinv_tol, [
         (_svd_bug, "V Σ⁺ U without the transpose"),
         (lambda J, tol: _svd_bug(J.T @ J, tol) @ J.T, "two mistakes together"),
-        (lambda J, tol: SH.pinv_tol(J.T @ J, tol) @ J.T, "acted on σ²"),
+        (lambda J, tol: SH.pinv_tol(J.T @ J, tol) @ J.T, "mistake 12"),
         (lambda J, tol: np.linalg.pinv(J, rcond=tol), "your cut-off is relative"),
-        (lambda J, tol: SH.pinv_tol(J, 0.0), "you inverted every σ"),
+        (lambda J, tol: SH.pinv_tol(J, 0.0), "mistake 18"),
         (lambda J, tol: np.linalg.inv(J.T @ J) @ J.T, "you inverted a singular matrix"),
         (_raise_linalg, "numpy refused to invert"),
+        (lambda J, tol: J.T @ np.linalg.inv(J @ J.T), "mistake 11"),
         (lambda J, tol: np.full((J.shape[1], 3), np.nan), "your J⁺ has NaN or inf"),
         (_pinv_rotated, "J·J⁺ is a rotation but not the identity"),
         (lambda J, tol: 2 * SH.pinv_tol(J, tol), "J·J⁺ should be the"),
@@ -342,12 +351,8 @@ def _hint_sites(path: Path) -> set[tuple[str, int]]:
 
 def _candidate_messages() -> list[str]:
     """The messages of the tables of recognised mistakes (each must be produced by a wrong answer)."""
-    sk, theta, chain, _ = HW._problem()
-    J = np.array([[3.0, 0, 0, 0], [0, 1.5, 0, 0], [0, 0, 5e-4, 0]])
     G, gba = Rz(0.2), (0.3, 0.4, 0.5)
-    msgs = [w for _, w in HW._jacobian_candidates(sk, theta, chain, np.ones((3, chain.n_dof)))]
-    msgs += [w for _, w in HW._pinv_candidates(J, 1e-6)]
-    msgs += [w for ws in JAC._axis_candidates(G, gba).values() for _, w in ws]
+    msgs = [w for ws in JAC._axis_candidates(G, gba).values() for _, w in ws]
     return msgs
 
 

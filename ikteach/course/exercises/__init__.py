@@ -6,9 +6,12 @@ Reference solutions live in :mod:`ikteach.exercises.solutions` (notebooks 1–5)
 """
 
 from .benchmark import check_ranking, check_success_rate  # noqa: F401
+from .catalogue import MISTAKES, Mistake, mistake, mistakes_markdown  # noqa: F401
 from .damping import check_dls, check_manipulability  # noqa: F401
 from .fk import check_error_vector, check_local_rotation, check_world_rotation  # noqa: F401
-from .homework import check_chain_jacobian, check_homework_pinv, check_ik_loop  # noqa: F401
+from .homework_jacobian import check_chain_jacobian  # noqa: F401
+from .homework_loop import check_ik_loop  # noqa: F401
+from .homework_pinv import check_homework_pinv  # noqa: F401
 from .interactive import check_reachable, check_step_converges  # noqa: F401
 from .jacobian import check_euler_axes, check_jacobian_column, check_planar_jacobian  # noqa: F401
 from .mistakes import check_central_difference, check_update_degrees  # noqa: F401

@@ -13,6 +13,7 @@ import numpy as np
 
 from ...model.rotation import Rx, Ry, Rz
 from ._check import Check, Hint, array, call, close, verdict
+from .catalogue import named
 
 __all__ = ["check_error_vector", "check_local_rotation", "check_world_rotation"]
 
@@ -35,8 +36,8 @@ def check_error_vector(fn: Callable[..., Any], quiet: bool = False) -> Check:
                            "its length |e| is np.linalg.norm(e)")
             got = array(raw, (3,), "the 3-vector e = t − x")
             if close(got, x - t):
-                raise Hint("the sign is flipped: you returned x − t; the error points from the end point "
-                           "to the target, e = t − x")
+                raise Hint(named("error_sign", "the sign is flipped: you returned x − t; the error points "
+                                 "from the end point to the target, e = t − x"))
             if close(got, (t - x) / np.linalg.norm(t - x)):
                 raise Hint("you normalised e to length 1; keep its length (it says how far the target is)")
             if not close(got, t - x):

@@ -13,6 +13,7 @@ import numpy as np
 
 from ...model.rotation import Rx, Ry, Rz
 from ._check import Check, Hint, array, call, close, verdict
+from .catalogue import named
 
 __all__ = ["check_planar_jacobian", "check_euler_axes", "check_jacobian_column"]
 
@@ -162,8 +163,8 @@ def check_jacobian_column(fn: Callable[..., Any], quiet: bool = False) -> Check:
             if close(got, want):
                 continue
             if close(got, -want):
-                raise Hint("the sign is flipped: either (e − p) × a or a × (p − e); the velocity of e is "
-                           "ω × r with r = e − p pointing from the pivot to the end point")
+                raise Hint(named("reversed_cross", "the sign is flipped: either (e − p) × a or a × (p − e); the "
+                                 "velocity of e is ω × r with r = e − p pointing from the pivot to the end point"))
             if close(got, np.cross(a, e)):
                 raise Hint("the lever arm must start at the pivot: a × (e − p), not a × e")
             if close(got, a * np.dot(a, e - p)):

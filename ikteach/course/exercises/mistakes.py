@@ -8,6 +8,7 @@ from typing import Any
 import numpy as np
 
 from ._check import Check, Hint, array, call, close, verdict
+from .catalogue import named
 
 __all__ = ["check_central_difference", "check_update_degrees"]
 
@@ -75,10 +76,11 @@ def check_update_degrees(fn: Callable[..., Any], quiet: bool = False) -> Check:
             if close(got, want):
                 continue
             if close(got, th + d):
-                raise Hint("you added radians to degrees: convert the step first, np.degrees(dtheta_rad) "
-                           "(1 rad ≈ 57.3°)")
+                raise Hint(named("degrees", "you added radians to degrees: convert the step first, "
+                                 "np.degrees(dtheta_rad) (1 rad ≈ 57.3°)"))
             if close(got, th + np.radians(d)):
-                raise Hint("np.radians goes the other way: a step in radians becomes degrees with np.degrees")
+                raise Hint(named("degrees", "np.radians goes the other way: a step in radians becomes degrees "
+                                 "with np.degrees"))
             if close(got, np.radians(th) + d):
                 raise Hint("the result must stay in degrees (as in the AMC file), not be converted to radians")
             if close(got, np.degrees(d)):

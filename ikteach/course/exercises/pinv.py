@@ -13,6 +13,7 @@ import numpy as np
 
 from ...ik.rules import pinv_matrix
 from ._check import Check, Hint, array, call, close, verdict
+from .catalogue import named, ref
 
 __all__ = ["check_pinv", "check_right_pinv"]
 
@@ -44,15 +45,25 @@ def _pinv_reason(got: np.ndarray, J: np.ndarray, tol: float) -> NoReturn:
     want = Vt.T @ np.diag(sinv) @ U.T
     rel = s > tol * s.max()
     if close(got, Vt.T @ np.diag(sinv) @ U):
-        raise Hint("you forgot the transpose: V Σ⁺ U; the pseudoinverse is V Σ⁺ Uᵀ (U.T)")
+        raise Hint(named("no_transpose", "you forgot the transpose: V Σ⁺ U; the pseudoinverse is V Σ⁺ Uᵀ (U.T)"))
     if not np.array_equal(rel, s > tol) and close(got, Vt.T @ np.diag(np.where(rel, 1 / s, 0.0)) @ U.T):
-        raise Hint(f"your cut-off is relative: you zeroed σ ≤ tol·σ_max = {tol * s.max():.3g} (what "
-                   f"np.linalg.pinv(J, rcond=tol) does) for σ = {np.round(s, 3).tolist()}; the course's {_UNITS}")
+        raise Hint(named("relative_rcond", f"your cut-off is relative: you zeroed σ ≤ tol·σ_max = "
+                         f"{tol * s.max():.3g} (what np.linalg.pinv(J, rcond=tol) does) for σ = "
+                         f"{np.round(s, 3).tolist()}; the course's {_UNITS}"))
+    sq = s**2 > tol
+    if not np.array_equal(sq, s > tol) and close(got, Vt.T @ np.diag(np.where(sq, 1 / s, 0.0)) @ U.T):
+        raise Hint(named("sigma_squared", f"you kept 1/σ only where σ² > tol (σ > √tol = {np.sqrt(tol):.3g}) "
+                         f"for σ = {np.round(s, 3).tolist()}; σ² is in (length/rad)², the {_UNITS}"))
     if close(got, Vt.T @ np.diag(1 / s) @ U.T, rtol=1e-6):
-        raise Hint(f"you inverted every singular value, even σ = {s.min():.2g} ≤ tol = {tol:g}; "
-                   "set 1/σ to 0 for σ ≤ tol")
+        raise Hint(named("no_tolerance", f"you inverted every singular value, even σ = {s.min():.2g} ≤ "
+                         f"tol = {tol:g}; set 1/σ to 0 for σ ≤ tol (Jᵀ(JJᵀ)⁻¹ breaks there too: "
+                         f"{ref('right_pinv_no_tol')})"))
     if close(got, Vt.T @ np.diag(s) @ U.T):
         raise Hint("Σ⁺ holds 1/σ_i, not σ_i (with or without the tolerance)")
+    if s.min() <= tol and np.abs(got).max() > 1e3 * np.abs(want).max():
+        raise Hint(named("right_pinv_no_tol", f"your entries reach {np.abs(got).max():.3g} for a J with σ = "
+                         f"{s.min():.2g} ≤ tol: a formula right for a full-rank J (Jᵀ(JJᵀ)⁻¹, 1/σ without a "
+                         "cut) breaks where J is singular; zero 1/σ for σ ≤ tol"))
     raise Hint(f"your J⁺ differs from V Σ⁺ Uᵀ by {np.abs(got - want).max():.3g} for a {m}×{n} J with singular "
                f"values {np.round(s, 3).tolist()} and tol {tol:g} (check J·J⁺·J = J: yours is off by "
                f"{np.abs(J @ got @ J - J).max():.3g})")
@@ -96,8 +107,9 @@ def check_right_pinv(fn: Callable[..., Any], quiet: bool = False) -> Check:
             try:
                 raw = fn(J.copy())
             except np.linalg.LinAlgError:
-                raise Hint("numpy says the matrix you inverted is singular: for a wide J, JᵀJ is n × n of rank m < n; "
-                           "invert the small m × m matrix J Jᵀ instead: Jᵀ (J Jᵀ)⁻¹") from None
+                raise Hint(named("normal_equations", "numpy says the matrix you inverted is singular: for a wide "
+                                 "J, JᵀJ is n × n of rank m < n; invert the small m × m matrix J Jᵀ instead: "
+                                 "Jᵀ (J Jᵀ)⁻¹")) from None
             except Exception:
                 raw = call(fn, J.copy())
             if raw is not None and np.shape(raw) == (n, n):
@@ -106,15 +118,16 @@ def check_right_pinv(fn: Callable[..., Any], quiet: bool = False) -> Check:
                 got = array(raw, (n, m), f"the {n} × {m} matrix Jᵀ (J Jᵀ)⁻¹")
             except Hint as h:
                 if "NaN" in str(h):
-                    raise Hint("your result has NaN or inf: (JᵀJ)⁻¹Jᵀ is for tall J; for a wide J, JᵀJ is singular. "
-                               "Use Jᵀ (J Jᵀ)⁻¹") from None
+                    raise Hint(named("normal_equations", "your result has NaN or inf: (JᵀJ)⁻¹Jᵀ is for tall J; for "
+                                     "a wide J, JᵀJ is singular. Use Jᵀ (J Jᵀ)⁻¹")) from None
                 raise
             if close(got, want, rtol=1e-6, atol=1e-8):
                 continue
             if np.linalg.norm(J @ got - np.eye(m)) > 1e-3:
                 raise Hint(f"J · (your J⁺) should be the {m}×{m} identity but is off by "
-                           f"{np.linalg.norm(J @ got - np.eye(m)):.3g}: (JᵀJ)⁻¹Jᵀ is for tall J (JᵀJ is singular "
-                           "when J is wide); use Jᵀ (J Jᵀ)⁻¹")
+                           f"{np.linalg.norm(J @ got - np.eye(m)):.3g}; if you wrote (JᵀJ)⁻¹Jᵀ, that is "
+                           f"{ref('normal_equations')}: it is for tall J (JᵀJ is singular when J is wide); "
+                           "use Jᵀ (J Jᵀ)⁻¹")
             raise Hint(f"your matrix differs from Jᵀ (J Jᵀ)⁻¹ by {np.abs(got - want).max():.3g}")
         return "Jᵀ (J Jᵀ)⁻¹ on three wide Jacobians (J · J⁺ = I)"
 

@@ -11,7 +11,8 @@ The homework in three functions, written with the library's forward kinematics o
 * :func:`ik_loop` — ``e = t − x(θ)``; ``θ ← θ + step · J⁺ e`` until ``|e| < tol`` or ``max_iter``
   updates (Buss 2004, §4).
 
-Each passes its checker in :mod:`ikteach.course.exercises.homework`.
+Each passes its checker (:mod:`ikteach.course.exercises.homework_jacobian`, ``homework_pinv``,
+``homework_loop``).
 """
 
 from __future__ import annotations
