@@ -54,3 +54,13 @@ def test_a_chosen_start_is_named(monkeypatch: pytest.MonkeyPatch) -> None:
 def test_homework_setup_still_builds_without_a_note() -> None:
     c = ikteach.homework_setup()
     assert str(c) == repr(c) or "rfingers" in c.chain_note
+
+
+WILD = DATA / "wild" / "bvh" / "pymo_AV_8Walk_Meredith_HVHA_Rep1.bvh"
+
+
+@pytest.mark.skipif(not WILD.is_file(), reason=f"no {WILD}")
+def test_the_suggested_other_end_is_the_mirror_image(monkeypatch: pytest.MonkeyPatch) -> None:
+    c = _setup(monkeypatch, IKTEACH_ASF=str(WILD))
+    assert c.end == "LeftHandThumb1" and "IKTEACH_END=RightHandThumb1" in c.chain_note
+    assert "the 4 at depth 6" in c.chain_note

@@ -36,8 +36,22 @@ def _end_reason(sk: Skeleton, end: str, from_env: bool) -> str:
             f"deepest bone (depth {sk.depth(end)})")
 
 
+def _mirror(name: str) -> str:
+    """``name`` with left and right swapped (``LeftHand`` ↔ ``RightHand``, ``lfingers`` ↔ ``rfingers``)."""
+    for a, b in (("Left", "Right"), ("left", "right"), ("LEFT", "RIGHT")):
+        if a in name:
+            return name.replace(a, b)
+        if b in name:
+            return name.replace(b, a)
+    swap = {"l": "r", "r": "l", "L": "R", "R": "L"}
+    return swap[name[0]] + name[1:] if name[:1] in swap else name
+
+
 def _other_end(sk: Skeleton, end: str) -> str:
-    """A bone to suggest instead of ``end``: another of the deepest, else another leaf."""
+    """A bone to suggest instead of ``end``: its mirror image, else another of the deepest, else
+    another leaf."""
+    if _mirror(end) != end and _mirror(end) in sk.names:
+        return _mirror(end)
     others = [n for n in _deepest(sk) if n != end]
     if not others:
         leaves = [n for n in sk.names if not sk.children(n) and n != end]
