@@ -58,6 +58,7 @@ from .model.skeleton import Bone, Motion, Pose, Skeleton
 if TYPE_CHECKING:  # drawing and widgets load matplotlib / ipywidgets only when first used
     from .viz.animate import animate_motion, animate_solve, save_animation, to_html
     from .viz.draw import SkeletonArtist, length_unit, new_figure
+    from .viz.page_model import page_model
     from .viz.plots import plot_damping_sweep, plot_error_curves, plot_joint_trajectories, plot_step_sweep
     from .viz.style import lecture_style, smallest_text_px
     from .viz.widgets import ReachPanel
@@ -70,6 +71,7 @@ _LAZY = {
     "SkeletonArtist": "viz.draw",
     "length_unit": "viz.draw",
     "new_figure": "viz.draw",
+    "page_model": "viz.page_model",
     "plot_damping_sweep": "viz.plots",
     "plot_error_curves": "viz.plots",
     "plot_joint_trajectories": "viz.plots",
@@ -159,6 +161,7 @@ __all__ = [
     "new_figure",
     "numerical_jacobian",
     "overshoot",
+    "page_model",
     "path_length",
     "pick_bone",
     "pinv_matrix",

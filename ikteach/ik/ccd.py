@@ -6,7 +6,10 @@ brings the effectors closest to their targets::
 
     δ = atan2(Σ_l a·(r_e × r_t), Σ_l r_e⊥·r_t⊥),   r_e = x_l − p,  r_t = t_l − p
 
-(``⊥``: the part perpendicular to ``a``; ``l`` over the effectors the DOF moves). A translation
+(``⊥``: the part perpendicular to ``a``; ``l`` over the effectors the DOF moves), and ``δ = 0`` when
+``|(num, den)| ≤ 10⁻⁹ Σ_l |r_e| |r_t|``: the axis points along the lever arms (e.g. the twist of
+the end bone about itself), where both sums are rounding noise and their ``atan2`` a random
+angle that does not move the effectors. A translation
 DOF moves by the mean error along its axis. With joint limits each DOF is clipped as it is set.
 Lengths in skeleton units, angles in radians.
 """
@@ -25,16 +28,24 @@ Array = NDArray[np.float64]
 Point = Sequence[float]
 
 
+NOISE = 1e-9
+"""``δ = 0`` when ``|(num, den)|`` is at most this fraction of ``Σ |r_e| |r_t|`` (no direction to turn)."""
+
+
 def rotation_delta(a: Array, p: Array, points: Sequence[tuple[Point, Point]]) -> float:
-    """``δ = atan2(Σ a·(r_e × r_t), Σ r_e⊥·r_t⊥)`` over the (effector, target) pairs ``points``."""
-    num = den = 0.0
+    """``δ = atan2(Σ a·(r_e × r_t), Σ r_e⊥·r_t⊥)`` over the (effector, target) pairs ``points``
+    (``0`` when both sums are noise, see the module docstring)."""
+    num = den = scale = 0.0
     for x, t in points:
         re = np.array(x) - p
         rt = np.array(t) - p
+        scale += math.hypot(*re) * math.hypot(*rt)
         re = re - (re @ a) * a
         rt = rt - (rt @ a) * a
         num += float(a @ np.cross(re, rt))
         den += float(re @ rt)
+    if math.hypot(num, den) <= NOISE * scale:
+        return 0.0
     return math.atan2(num, den)
 
 
