@@ -93,6 +93,8 @@ def load_inputs(file: str | None, amc: str | None = None, scale: float = 1.0) ->
         return Loaded(sk, motion, str(file), None, "bvh")
     sk = load_asf(file, scale=scale)
     clip: Motion | None = load_amc(amc, sk) if amc is not None else None
+    if clip is not None:
+        sk = clip.skeleton  # the ASF's, with mocapPlayer's added DOF under :FORCE-ALL-JOINTS-BE-3DOF
     return Loaded(sk, clip, str(file), None if amc is None else str(amc), "asf")
 
 

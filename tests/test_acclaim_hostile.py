@@ -526,7 +526,7 @@ def test_mutated_files_of_every_writer_only_ever_raise_ikfileerror(
                 sk = ikteach.load_asf(data_path(SOURCES[writer][0]))
                 motion = ikteach.load_amc(path, sk)
                 assert np.isfinite(motion.frames).all()
-                fk = ikteach.forward_kinematics(sk, motion.pose(motion.n_frames - 1))
+                fk = ikteach.forward_kinematics(motion.skeleton, motion.pose(motion.n_frames - 1))
             assert np.isfinite(fk.end).all() and np.isfinite(fk.start).all()
         except ikteach.IKFileError as exc:
             assert str(exc).startswith(str(path)) and exc.problem

@@ -1,6 +1,6 @@
 """ASF/AMC files from every writer we have: each loads; its forward kinematics agrees with an
 independent longhand Acclaim FK (written here from the format, not the library's code) on the
-first, middle and last frame to 1e-6 × the skeleton's size; bone lengths hold in every frame; and
+first, middle and last frame to 1e-12 × the skeleton's size; bone lengths hold in every frame; and
 save → load gives the same numbers.
 
 Writers: CMU/VICON (subjects 07 and 09, as shipped with the USC mocapPlayer starter), the NYCU
@@ -32,7 +32,6 @@ CORPUS = {  # amc -> (asf, writer)
 }
 EXPECTED_WARNINGS = {  # what each file makes the reader assume (file name, line, phrase)
     "pyasfamc_test.asf": [(4, "units mass 'kg' is a word"), (5, "units length 'm' is a word")],
-    "mocapplayer_131_04-dance-be-N20_b_q.amc": [(None, "values for rotations the skeleton's bones do not have")],
 }
 
 
@@ -89,17 +88,20 @@ def _read_asf(path: Path) -> dict:
 
 
 def _read_amc_frames(path: Path, wanted: set[int]) -> dict[int, dict[str, list[float]]]:
-    """``{frame index (0-based): {bone: values as written}}`` for the wanted frame indices."""
+    """``{frame index (0-based): {bone: values as written}}`` for the wanted frame indices; the key
+    ``":FORCE-ALL-JOINTS-BE-3DOF"`` is there (empty) in every frame when the header has it."""
     out: dict[int, dict[str, list[float]]] = {}
-    k = -1
+    k, force = -1, False
     for raw in path.read_text().splitlines():
         toks = raw.split()
+        if toks and toks[0].upper() == ":FORCE-ALL-JOINTS-BE-3DOF":
+            force = True
         if not toks or toks[0].startswith(("#", ":")):
             continue
         if len(toks) == 1 and toks[0].isdigit():
             k += 1
             if k in wanted:
-                out[k] = {}
+                out[k] = {":FORCE-ALL-JOINTS-BE-3DOF": []} if force else {}
         elif k in out:
             out[k][toks[0]] = [float(t) for t in toks[1:]]
     return out
@@ -108,7 +110,10 @@ def _read_amc_frames(path: Path, wanted: set[int]) -> dict[int, dict[str, list[f
 def longhand_fk(asf: dict, values: dict[str, list[float]]) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     """``{bone: (start, end)}``: ``W_b = W_parent · C_b · M_b · C_b⁻¹``, ``end_b = start_b + W_b · L_b d̂_b``,
     with ``M_b = Rz · Ry · Rx`` of the AMC angles (degrees; the first values of a line are the bone's DOF
-    in ``dof`` order, as mocapPlayer reads them) and the root at ``position + (tx, ty, tz)``."""
+    in ``dof`` order, as mocapPlayer reads them; under ``:FORCE-ALL-JOINTS-BE-3DOF`` the rotations a
+    bone with DOF lacks follow, in x, y, z order, as mocapPlayer's ``enableAllRotationalDOFs`` adds
+    them) and the root at ``position + (tx, ty, tz)``."""
+    force = ":FORCE-ALL-JOINTS-BE-3DOF" in values
     r = asf["root"]
     rv = dict(zip(r["order"], values.get("root", [0.0] * len(r["order"])), strict=False))
     C = _euler(r["axis"], dict(zip("xyz", r["orientation"], strict=True)))
@@ -120,7 +125,8 @@ def longhand_fk(asf: dict, values: dict[str, list[float]]) -> dict[str, tuple[np
     while todo:
         b = todo.pop()
         bone = asf["bones"][b]
-        ang = dict(zip(bone["dof"], values.get(b, []), strict=False))
+        dof = bone["dof"] + ([a for a in ("rx", "ry", "rz") if a not in bone["dof"]] if force and bone["dof"] else [])
+        ang = dict(zip(dof, values[b], strict=True)) if b in values else {}
         C = _euler(bone["axis_order"], dict(zip("xyz", bone["axis"], strict=True)))
         M = _euler("xyz", {a: ang.get("r" + a, 0.0) for a in "xyz"})
         Wp = W[next(k for k in W if k.lower() == asf["parent"][b].lower())]
@@ -136,12 +142,14 @@ def longhand_fk(asf: dict, values: dict[str, list[float]]) -> dict[str, tuple[np
 # -- the tests ----------------------------------------------------------------------------------
 
 def _load(amc: str) -> tuple[ikteach.Skeleton, ikteach.Motion, list[str]]:
+    """The motion's skeleton (``motion.skeleton``: under :FORCE-ALL-JOINTS-BE-3DOF, the ASF's with
+    the added DOF), the motion and the file warnings."""
     asf, _ = CORPUS[amc]
     with warnings.catch_warnings(record=True) as rec:
         warnings.simplefilter("always")
         sk = ikteach.load_asf(data_path(asf))
         motion = ikteach.load_amc(data_path(amc), sk)
-    return sk, motion, [str(w.message) for w in rec if issubclass(w.category, ikteach.IKFileWarning)]
+    return motion.skeleton, motion, [str(w.message) for w in rec if issubclass(w.category, ikteach.IKFileWarning)]
 
 
 def _size(sk: ikteach.Skeleton) -> float:
@@ -181,7 +189,7 @@ def test_fk_agrees_with_a_longhand_acclaim_fk_on_first_middle_last_frame(amc: st
             i = sk.index(b)
             worst = max(worst, float(np.abs(fk.start[j, i] - start).max()), float(np.abs(fk.end[j, i] - end).max()))
     assert len(ref) == sk.n_bones
-    assert worst <= 1e-6 * size, f"{amc}: max |Δ| = {worst:.3g} = {worst / size:.3g} × size {size:.4g}"
+    assert worst <= 1e-12 * size, f"{amc}: max |Δ| = {worst:.3g} = {worst / size:.3g} × size {size:.4g}"
 
 
 @pytest.mark.parametrize("amc", sorted(CORPUS))

@@ -102,6 +102,14 @@ def _rename(L: Lines) -> bytes:
     return "\n".join(L).encode("latin-1") + b"\n"
 
 
+def _frame_time(t: float) -> Callable[[ikteach.Skeleton, ikteach.Motion], None]:
+    def check(sk: ikteach.Skeleton, m: ikteach.Motion) -> None:
+        sk0, m0 = reference()
+        np.testing.assert_array_equal(m.frames, m0.frames)
+        assert m.frame_time == t and math.isfinite(1.0 / m.frame_time) and math.isfinite(m.n_frames * t)
+    return check
+
+
 @dataclass(frozen=True)
 class Loads:
     make: Callable[[Lines], bytes]
@@ -126,6 +134,11 @@ LOADS: dict[str, Loads] = {
     "2000-joints-wide": Loads(lambda L: _nested(2000, wide=True), _check_wide),
     "offset-1e200": Loads(lambda L: text(L[:11] + ["\t\t\tOFFSET -1e200 0.0 0.0"] + L[12:]), _check_huge_offset),
     "names-with-spaces-and-latin1": Loads(_rename, _check_spaces_and_latin1),
+    "frame-time-1e6": Loads(lambda L: text(L[:23] + ["Frame Time: 1e6"] + L[24:]), _frame_time(1e6)),
+    "frame-time-smallest-normal": Loads(lambda L: text(L[:23] + ["Frame Time: 2.2250738585072014e-308"] + L[24:]),
+                                        _frame_time(2.2250738585072014e-308)),
+    "numbers-of-every-spelling": Loads(lambda L: text(L[:30] + [L[30].replace("-3.0", "-3.", 1)
+                                                                .replace("0.0", "+.0e+0", 1)] + L[31:])),
 }
 
 
@@ -180,6 +193,24 @@ FAILS: dict[str, Fails] = {
     "channel-listed-twice": lambda L: (text(L[:8] + ["\t\tCHANNELS 3 Xrotation Xrotation Zrotation"] + L[9:]), 9,
                                        "lists a channel twice"),
     "no-motion-section": lambda L: (text(L[:21]), 21, "no MOTION section"),
+    "no-motion-line": lambda L: (text(L[:21] + L[22:]), MOTION, "the MOTION line is missing: 'Frames:' follows"),
+    "no-motion-line-nor-header": lambda L: (text(L[:21] + L[24:]), MOTION,
+                                            "the MOTION line and the 'Frames: N' / 'Frame Time: T' header are missing"),
+    "frame-time-1e308": lambda L: (text(L[:23] + ["Frame Time: 1e308"] + L[24:]), FRAME_TIME,
+                                   "Frame Time is more than 1e+06 s per frame"),
+    "frame-time-just-above-1e6": lambda L: (text(L[:23] + ["Frame Time: 1000000.0000000002"] + L[24:]), FRAME_TIME,
+                                            "Frame Time is more than 1e+06 s per frame"),
+    "frame-time-subnormal": lambda L: (text(L[:23] + ["Frame Time: 1e-320"] + L[24:]), FRAME_TIME,
+                                       "Frame Time is subnormal"),
+    "frame-time-just-below-normal": lambda L: (text(L[:23] + ["Frame Time: 2.225073858507201e-308"] + L[24:]),
+                                               FRAME_TIME, "Frame Time is subnormal"),
+    "frame-time-underscore": lambda L: (text(L[:23] + ["Frame Time: 0.008_3"] + L[24:]), FRAME_TIME,
+                                        "bad number '0.008_3' in Frame Time"),
+    "frame-value-underscore": lambda L: (text(L[:30] + [L[30].replace("-3.0", "1_0", 1)] + L[31:]), 31,
+                                         "bad number '1_0' in frame 7"),
+    "frame-value-full-width": lambda L: (text(L[:30] + [L[30].replace("-3.0", "\uff11.\uff15", 1)] + L[31:]), 31,
+                                         "bad number '\uff11.\uff15' in frame 7"),
+    "offset-underscore": lambda L: (text(L[:7] + ["\t\tOFFSET 0.0 1_0 0.0"] + L[8:]), 8, "bad number '1_0' in OFFSET"),
     "nothing-after-motion": lambda L: (text(L[:22]), 22, "'Frames: N' was expected"),
     "nul-byte": lambda L: (text(L[:3]) + b"\x00\x00" + text(L[3:]), 4, "binary data (NUL byte)"),
     "empty-file": lambda L: (b"", None, "the file is empty; expected a BVH file"),

@@ -4,7 +4,7 @@
 
 The bundle is one ES module (three.js's used parts, its OrbitControls and the view's own code),
 minified by esbuild, with three.js's MIT licence kept in ``static/three.LICENSE``. Its first
-line names the versions and the SHA-256 of the source it was built from; ``tests/test_view.py``
+line names the versions and the SHA-256 of the source it was built from; ``tests/test_widgets.py``
 fails when the source changed and the bundle was not rebuilt. Only the maintainer runs this: the
 package ships the built file, and no page ever loads three.js from a CDN.
 """

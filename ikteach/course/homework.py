@@ -39,8 +39,8 @@ def homework_setup() -> CourseSetup:
     for p in (asf, amc):
         if not p.is_file():
             raise IKFileError(str(p), None, "the homework file is not installed with ikteach")
-    sk = load_asf(asf, scale=HOMEWORK_SCALE)
-    motion = load_amc(amc, sk)
+    motion = load_amc(amc, load_asf(asf, scale=HOMEWORK_SCALE))
+    sk = motion.skeleton  # the ASF's (with mocapPlayer's added DOF if the AMC says :FORCE-ALL-JOINTS-BE-3DOF)
     start, end = HOMEWORK_CHAIN
     return CourseSetup(sk, motion, motion.pose(0), start, end, np.array(HOMEWORK_TARGET), HOMEWORK_SCALE,
                        str(asf), str(amc), True)

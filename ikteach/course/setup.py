@@ -103,7 +103,8 @@ def _load(asf: str | None, amc: str | None, scale: float) -> tuple[Skeleton, Mot
     if not amc:
         return sk, Motion(sk, np.zeros((1, sk.n_dof))), str(asf_file), None
     amc_file = course_file(amc, "IKTEACH_AMC", "AMC motion file")
-    return sk, load_amc(amc_file, sk), str(asf_file), str(amc_file)
+    motion = load_amc(amc_file, sk)
+    return motion.skeleton, motion, str(asf_file), str(amc_file)
 
 
 def course_setup() -> CourseSetup:

@@ -1,10 +1,17 @@
 """Acclaim AMC motion files: a streaming reader and a writer.
 
 An AMC file has a header (``#`` comments, ``:FULLY-SPECIFIED``, ``:DEGREES`` or ``:RADIANS``,
-mocapPlayer's ``:FORCE-ALL-JOINTS-BE-3DOF``; keywords in any case), then frames: a frame number
+mocapPlayer's ``:FORCE-ALL-JOINTS-BE-3DOF``, see below; keywords in any case), then frames: a frame number
 on its own line followed by ``bone v1 v2 …`` lines, in any bone order, the values in the order of
 that bone's ASF ``dof`` line (the root's in ``:root order``; see :mod:`ikteach.io.amc_layout`).
-Angles become radians; the root translation is multiplied by the skeleton's ``scale``.
+Angles become radians; the root translation is multiplied by the skeleton's ``scale``. A value is
+a number of the formats' grammar (:data:`ikteach.io.text.NUMBER`: no ``1_0``, no ``inf``).
+
+``:FORCE-ALL-JOINTS-BE-3DOF`` (CMU's mocapPlayer) is read as mocapPlayer reads it: every bone
+with DOF has three rotations, the ones its ASF lacks appended after its own DOF in ``x y z``
+order, all applied, composed ``Rz · Ry · Rx`` (:mod:`ikteach.io.amc_layout`). The motion is then
+for a skeleton with those added DOF, ``motion.skeleton`` (:func:`~ikteach.io.amc_layout.all_rotations`
+of the ASF skeleton), not for the skeleton passed in.
 
 A bone left out of a frame: under ``:FULLY-SPECIFIED`` (every bone in every frame) it keeps the
 previous frame's value and an :class:`~ikteach.errors.IKFileWarning` names the file, the frame's
@@ -35,12 +42,11 @@ from ..model.skeleton import ROT_DOFS, Motion, Skeleton
 from .amc_fast import FrameTemplate, match_frames
 from .amc_layout import AmcHeader, AmcLayout, BoneIndex, layout
 from .asf_link import REACH_LIMIT
-from .text import TextLines, finite, strip_comment
+from .text import TextLines, finite, frame_time_problem, plain, strip_comment
 
 CHUNK_LINES = 8192  # careful path: lines converted per NumPy call
 BLOCK_LINES = 16384  # lines read per block
 FIRST_BLOCK_LINES = 256  # until the first frame's structure is known (then the fast path can start)
-DROPPED_QUIET = 1e-3  # dropped :FORCE-ALL-JOINTS-BE-3DOF values up to this size (file units) are round-off
 _KEYWORDS = {":FULLY-SPECIFIED", ":DEGREES", ":RADIANS", ":FORCE-ALL-JOINTS-BE-3DOF"}
 
 
@@ -98,7 +104,7 @@ class AmcReader:
         self.frame_starts: list[int] = []
         self.chunk_row = 0  # the row of the chunk's first frame
         self.fills: list[tuple[int, int]] = []  # (row, slot) to keep from the frame before
-        self.dropped = (0.0, 0)  # (largest |value| dropped by :FORCE-ALL-JOINTS-BE-3DOF, its line)
+        self.out = sk  # the motion's skeleton (under :FORCE-ALL-JOINTS-BE-3DOF: with the added DOF)
 
     # -- blocks -----------------------------------------------------------------------------------
     def read(self, src: TextLines) -> None:
@@ -128,8 +134,7 @@ class AmcReader:
         if not self._convert(vals.reshape(-1), np.tile(t.cols, len(numbers)), line_of.reshape(-1)):
             return 0
         self._grow(self.n + len(numbers))
-        keep = t.cols < self.lay.n_dof
-        self.frames[self.n : self.n + len(numbers), t.cols[keep]] = vals[:, keep]
+        self.frames[self.n : self.n + len(numbers), t.cols] = vals
         self.nums[self.n : self.n + len(numbers)] = numbers
         self.n += len(numbers)
         self.chunk_row = self.n
@@ -197,6 +202,9 @@ class AmcReader:
     def _start(self) -> None:
         """At the first frame line: the header is complete, so the layout is known."""
         self.lay = layout(self.sk, self.header)
+        self.out = self.lay.skeleton
+        if self.out.n_dof != self.frames.shape[1]:  # no frame has values yet
+            self.frames = np.zeros((len(self.frames), self.out.n_dof))
         self.index = BoneIndex(self.lay)
         self.width1 = [int(w) + 1 for w in self.lay.widths]
         self.seen, self.seen_line = [-1] * len(self.width1), [0] * len(self.width1)
@@ -252,7 +260,7 @@ class AmcReader:
         """The chunk's tokens as floats; on a bad token, the line and the token are named."""
         try:
             vals = np.array(self.tokens, dtype=float)
-            if np.isfinite(vals).all():
+            if np.isfinite(vals).all() and plain("".join(self.tokens)):  # the grammar, at C speed
                 return vals
         except ValueError:
             pass
@@ -276,22 +284,21 @@ class AmcReader:
             col = lay.colmap[np.repeat(slots, w), k]
             lnos = np.repeat(np.array(self.lnos, dtype=np.intp), w)
             self._convert(vals, col, lnos, careful=True)
-            keep = col < lay.n_dof
-            self.frames.reshape(-1)[(np.repeat(rows, w) * lay.n_dof + col)[keep]] = vals[keep]
+            self.frames.reshape(-1)[np.repeat(rows, w) * lay.n_dof + col] = vals
             self._apply_fills()
         self.chunk_row = self.n
         self.slots, self.lnos, self.tokens, self.frame_starts = [], [], [], []
 
     def _convert(self, vals: NDArray[np.float64], col: NDArray[np.intp], lnos: NDArray[np.intp],
                  careful: bool = False) -> bool:
-        """Degrees → radians, translations × scale, in place; note the largest value dropped by
-        :FORCE-ALL-JOINTS-BE-3DOF. A translation too far out for FK is an error in the careful
-        path (naming its line) and ``False`` in the fast path (which then leaves it to the other)."""
+        """Degrees → radians, translations × scale, in place. A translation too far out for FK is an
+        error in the careful path (naming its line) and ``False`` in the fast path (which then leaves
+        it to the other)."""
         assert self.lay is not None
         rot = self.lay.is_rot[col]
         if self.header.degrees:
             vals[rot] = np.radians(vals[rot])
-        trans = ~rot & (col < self.lay.n_dof)
+        trans = ~rot
         vals[trans] *= self.sk.scale
         too_far = trans & ~(np.abs(vals) <= REACH_LIMIT)
         if too_far.any():
@@ -300,18 +307,13 @@ class AmcReader:
             i = int(np.argmax(too_far))
             raise IKFileError(self.path, int(lnos[i]), f"translation {self.tokens[i]} is too far out to compute with "
                                                        f"(beyond {REACH_LIMIT:g}); forward kinematics would overflow")
-        dropped = col == self.lay.n_dof
-        if dropped.any():
-            i = int(np.argmax(np.where(dropped, np.abs(vals), -1.0)))
-            if abs(vals[i]) > self.dropped[0]:
-                self.dropped = (float(abs(vals[i])), int(lnos[i]))
         return True
 
     def _grow(self, rows: int, exact: bool = False) -> None:
         """Room for ``rows`` frames: exactly (the estimate from the line count) or with 50 % spare."""
         if rows > len(self.frames):
             n = rows if exact else max(rows, len(self.frames) * 3 // 2 + 16)
-            self.frames = np.concatenate([self.frames, np.zeros((n - len(self.frames), self.sk.n_dof))])
+            self.frames = np.concatenate([self.frames, np.zeros((n - len(self.frames), self.out.n_dof))])
             self.nums = np.concatenate([self.nums, np.zeros(n - len(self.nums), dtype=np.int64)])
 
     def _apply_fills(self) -> None:
@@ -320,34 +322,40 @@ class AmcReader:
         for row, slot in self.fills:
             cols = list(self.lay.slots[slot].cols)
             if row > 0:
-                self.frames[row, [c for c in cols if c < self.lay.n_dof]] = \
-                    self.frames[row - 1, [c for c in cols if c < self.lay.n_dof]]
+                self.frames[row, cols] = self.frames[row - 1, cols]
         self.fills = []
 
     def motion(self, frame_time: float) -> Motion:
         if not self.n:
             raise IKFileError(self.path, None, "no frames (expected a frame number line, then bone lines)")
-        if self.dropped[0] > DROPPED_QUIET:
-            unit = "degrees" if self.header.degrees else "radians"
-            warnings.warn(IKFileWarning(self.path, self.dropped[1], (
-                f"values for rotations the skeleton's bones do not have (:FORCE-ALL-JOINTS-BE-3DOF) were dropped; "
-                f"the largest, {self.dropped[0]:.6g} {unit}, is on this line")), stacklevel=3)
         frames = self.frames[: self.n] if self.n > 0.9 * len(self.frames) else self.frames[: self.n].copy()
         self.frames = np.empty((0, 0))
         frames.setflags(write=False)
-        return Motion(self.sk, frames, self.nums[: self.n].copy(), frame_time=frame_time, source=str(self.path))
+        return Motion(self.out, frames, self.nums[: self.n].copy(), frame_time=frame_time, source=str(self.path))
 
 
 def load_amc(path: str | Path, sk: Skeleton, frame_time: float = 1.0 / 120.0, strict: bool = False) -> Motion:
     """Read an AMC file for skeleton ``sk`` (from :func:`ikteach.load_asf`).
 
-    ``frame_time`` (seconds per frame) is not stored in AMC; CMU clips are 120 fps. ``strict``
-    turns a bone missing from a frame of a ``:FULLY-SPECIFIED`` file into an error (by default
-    it is a warning, and the bone keeps the previous frame's value). Errors are
+    ``frame_time`` (seconds per frame, in (0, 1e6]) is not stored in AMC; CMU clips are 120 fps.
+    ``strict`` turns a bone missing from a frame of a ``:FULLY-SPECIFIED`` file into an error (by
+    default it is a warning, and the bone keeps the previous frame's value). Errors are
     :class:`ikteach.IKFileError` naming the file, the line and the problem.
+
+    The motion's skeleton is ``motion.skeleton``. It is ``sk``, except for a file with
+    ``:FORCE-ALL-JOINTS-BE-3DOF`` (written by CMU's mocapPlayer): there every bone with DOF has
+    three rotations, as mocapPlayer reads it, so ``motion.skeleton`` is ``sk`` with the added DOF
+    (``motion.skeleton.meta["added_dof"]`` names them; see :mod:`ikteach.io.amc_layout`). Use that
+    skeleton with the motion (forward kinematics, IK, :func:`save_amc`, :func:`~ikteach.save_asf`)::
+
+        sk = ikteach.load_asf("131-dance.asf")
+        motion = ikteach.load_amc("131_04-dance.amc", sk)
+        fk = ikteach.forward_kinematics(motion.skeleton, motion)
     """
-    if not (isinstance(frame_time, (int, float)) and math.isfinite(frame_time) and frame_time > 0):
-        raise ParameterError(f"frame_time must be a positive number of seconds, got {frame_time!r}")
+    ok = isinstance(frame_time, (int, float)) and math.isfinite(frame_time)
+    problem = frame_time_problem(float(frame_time)) if ok else "must be a number of seconds"
+    if problem is not None:
+        raise ParameterError(f"frame_time {problem}, got {frame_time!r}")
     path = Path(path)
     reader = AmcReader(path, sk, strict, count_lines(path))
     with TextLines(path, "AMC") as src:

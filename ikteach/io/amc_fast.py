@@ -8,7 +8,8 @@ Python code per line: it joins the lines with an end-of-line token between them 
 text into tokens once; the tokens that are not values (frame number, bone names, line ends) must
 then be exactly the template's, frame after frame (so no line was split, joined, blank or
 commented and every line has its number of values), the frame numbers must be integers that
-increase, and all values are converted in one NumPy call. If any check fails it returns
+increase, the values pass the grammar's screen (:func:`~ikteach.io.text.plain`) and all are
+converted in one NumPy call. If any check fails it returns
 ``None`` and the careful path reads those lines (and names the line and the problem).
 The two paths are tested to give identical arrays.
 """
@@ -20,6 +21,8 @@ from itertools import compress
 
 import numpy as np
 from numpy.typing import NDArray
+
+from .text import plain
 
 END = "\x01"  # a token put at each line end, so the tokens of a run of lines say where lines end
 
@@ -74,7 +77,8 @@ def match_frames(t: FrameTemplate, lines: list[str], last: int) -> tuple[NDArray
     k = len(lines) // t.lines
     if k == 0:
         return None
-    toks = (f" {END} ".join(lines[: k * t.lines]) + f" {END}").split()
+    text = f" {END} ".join(lines[: k * t.lines]) + f" {END}"
+    toks = text.split()
     if len(toks) != k * t.tokens:
         return None
     mask = t.value_mask()
@@ -85,8 +89,11 @@ def match_frames(t: FrameTemplate, lines: list[str], last: int) -> tuple[NDArray
     numbers = _numbers(toks[:: t.tokens], k, last)
     if numbers is None:
         return None
+    values = list(compress(toks, mask * k))
+    if not (plain(text) or plain("".join(values))):  # the grammar's screen (no 1_0, no full-width digits)
+        return None
     try:
-        vals = np.array(list(compress(toks, mask * k)), dtype=float)
+        vals = np.array(values, dtype=float)
     except ValueError:
         return None
     if not np.isfinite(vals).all():

@@ -19,5 +19,5 @@ def default_paths() -> tuple[Path, Path]:
 def load_default(scale: float = 1.0) -> tuple[Skeleton, Motion]:
     """The bundled humanoid skeleton and its short motion (metres, 3 s at 60 fps)."""
     asf, amc = default_paths()
-    sk = load_asf(asf, scale=scale)
-    return sk, load_amc(amc, sk, frame_time=1.0 / 60.0)
+    motion = load_amc(amc, load_asf(asf, scale=scale), frame_time=1.0 / 60.0)
+    return motion.skeleton, motion

@@ -55,7 +55,7 @@ from numpy.typing import NDArray
 from ..errors import IKFileError, InputError, ParameterError
 from ..model.rotation import euler
 from ..model.skeleton import ROT_DOFS, TRANS_DOFS, Bone, Motion, Skeleton
-from .text import TextLines, finite
+from .text import NUMBER, TextLines, finite, frame_time_problem
 
 _CHANNEL = {"xposition": "tx", "yposition": "ty", "zposition": "tz",
             "xrotation": "rx", "yrotation": "ry", "zrotation": "rz"}
@@ -244,6 +244,20 @@ def _end_site(tk: _Tokens, keyword: Token, joint: BvhJoint) -> BvhJoint:
     return replace(joint, end_site=off, end_line=line)
 
 
+def _after_hierarchy(word: str) -> str:
+    """The problem when ``word`` follows the root's closing brace (only ``MOTION`` may)."""
+    low = word.lower()
+    if low == "root":
+        return "a second ROOT is not supported (one skeleton per BVH file)"
+    if low.rstrip(":") in ("frames", "frame"):
+        return (f"the MOTION line is missing: {word!r} follows the hierarchy, where MOTION (then "
+                f"'Frames: N' and 'Frame Time: T') was expected")
+    if NUMBER.fullmatch(word) is not None:
+        return (f"the MOTION line and the 'Frames: N' / 'Frame Time: T' header are missing: the number "
+                f"{word!r} follows the hierarchy, where MOTION was expected")
+    return f"unexpected {word!r} after the hierarchy, where MOTION was expected"
+
+
 def _parse_hierarchy(tk: _Tokens) -> list[BvhJoint]:
     """The joints in file order (a parent before its children). Iterative: any nesting depth up to
     :data:`_MAX_DEPTH` without recursion."""
@@ -269,8 +283,7 @@ def _parse_hierarchy(tk: _Tokens) -> list[BvhJoint]:
             raise IKFileError(tk.path, t.line, f"unexpected {t.text!r} in joint {joints[me].name!r}")
     extra = tk.peek()
     if extra is not None:
-        raise IKFileError(tk.path, extra.line, f"unexpected {extra.text!r} after the hierarchy "
-                                               f"(a second ROOT is not supported)")
+        raise IKFileError(tk.path, extra.line, _after_hierarchy(extra.text))
     if tk.motion_line is None:
         raise IKFileError(tk.path, tk.src.line or None, "no MOTION section (file truncated?)")
     return joints
@@ -348,8 +361,9 @@ def _motion_header(src: TextLines, motion_line: int, n_channels: int) -> MotionH
     if m is None:
         raise IKFileError(src.path, ln2, f"expected 'Frame Time: T', got {s2[:40]!r}")
     ft = finite(m.group(1), src.path, ln2, "Frame Time")
-    if not ft > 0:
-        raise IKFileError(src.path, ln2, f"Frame Time must be positive (seconds per frame), got {m.group(1)}")
+    problem = frame_time_problem(ft)
+    if problem is not None:
+        raise IKFileError(src.path, ln2, f"Frame Time {problem}, got {m.group(1)}")
     return MotionHeader(n, ft, ln1)
 
 
@@ -364,13 +378,15 @@ def _parse_slow(src: TextLines, block: list[str], first: int, dest: F64, row0: i
         ln, f = first + k, row0 + len(rows) + 1
         if len(toks) != nch:
             raise IKFileError(src.path, ln, f"frame {f} has {len(toks)} values; the hierarchy has {nch} channels")
-        try:
-            vals = [float(t) for t in toks]
-        except ValueError:
-            bad = next(t for t in toks if not _isfloat(t))
-            raise IKFileError(src.path, ln, f"bad number {bad!r} in frame {f}") from None
+        bad = next((t for t in toks if NUMBER.fullmatch(t) is None), None)
+        if bad is not None:
+            if bad.lower().lstrip("+-") in ("inf", "infinity", "nan"):
+                raise IKFileError(src.path, ln, f"non-finite value in frame {f}: {bad!r} (NaN or inf)")
+            raise IKFileError(src.path, ln, f"bad number {bad!r} in frame {f} (a number is an optional sign, "
+                                            f"ASCII digits, an optional point and exponent)")
+        vals = [float(t) for t in toks]
         if not all(math.isfinite(v) for v in vals):
-            raise IKFileError(src.path, ln, f"non-finite value in frame {f} (NaN or inf)")
+            raise IKFileError(src.path, ln, f"non-finite value in frame {f} (too large for a 64-bit float)")
         dest[len(rows)] = vals
         rows.append(ln)
     return rows
@@ -437,14 +453,6 @@ def _read_frames(src: TextLines, head: MotionHeader, nch: int, convert: _Convert
             what = "the hierarchy has no channels" if nch == 0 else f"frame line {head.n_frames + 1} is beyond"
             raise IKFileError(src.path, ln, f"{what} 'Frames: {head.n_frames}' (frame count mismatch)")
     return out
-
-
-def _isfloat(t: str) -> bool:
-    try:
-        float(t)
-        return True
-    except ValueError:
-        return False
 
 
 def _converter(sk: Skeleton, file_cols: NDArray[np.intp], extent: float) -> _Convert:

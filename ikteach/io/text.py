@@ -20,6 +20,8 @@ from __future__ import annotations
 import codecs
 import io
 import math
+import re
+import sys
 from collections.abc import Iterator
 from itertools import islice
 from pathlib import Path
@@ -172,20 +174,67 @@ def strip_comment(line: str) -> str:
     return (line if k < 0 else line[:k]).strip()
 
 
+NUMBER = re.compile(r"[+-]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?")
+"""The numbers of the formats (ASF, AMC, BVH): an optional sign, ASCII digits with an optional
+point (``1``, ``-1.5``, ``+.5``, ``2.``), an optional exponent (``1e-3``, ``4E+2``). Not numbers:
+``1_0`` and full-width ``１.５`` (which Python's ``float`` reads as 10 and 1.5), ``0x1p3``,
+``1,5``, ``inf``, ``nan``."""
+_INF_WORDS = {"inf", "+inf", "-inf", "infinity", "+infinity", "-infinity"}
+_NAN_WORDS = {"nan", "+nan", "-nan"}
+
+
+def is_number(tok: str) -> bool:
+    """Whether ``tok`` is a number of the formats' grammar (:data:`NUMBER`)."""
+    return NUMBER.fullmatch(tok) is not None
+
+
+def plain(text: str) -> bool:
+    """The bulk readers' screen: ``text`` (values joined) is ASCII and has no ``_``.
+
+    For such text, Python's and NumPy's ``float`` accept exactly :data:`NUMBER` plus the words
+    ``inf``/``nan`` (which a finiteness check then refuses), so ``plain`` + ``float`` + ``isfinite``
+    is the grammar at C speed. ``str.isascii`` is O(1); ``in`` is a C scan.
+    """
+    return text.isascii() and "_" not in text
+
+
 def number(tok: str, path: str | Path, line: int, what: str) -> float:
-    """``float(tok)`` (also ``inf``/``-inf``), or an :class:`IKFileError` naming ``what``."""
-    try:
-        v = float(tok)
-    except ValueError:
-        raise IKFileError(path, line, f"bad number {tok!r} in {what}") from None
-    if math.isnan(v):
-        raise IKFileError(path, line, f"NaN is not a valid value in {what}")
-    return v
+    """``tok`` by :data:`NUMBER`, or ``inf``/``-inf`` (ASF ``limits``); anything else is an
+    :class:`IKFileError` naming the file, the line, the token and ``what``."""
+    if tok.lower() in _INF_WORDS:
+        return float(tok)
+    return finite(tok, path, line, what)
+
+
+MAX_FRAME_TIME = 1e6
+"""Seconds per frame above which a ``Frame Time`` is refused (11.6 days per frame: not a motion)."""
+
+
+def frame_time_problem(t: float) -> str | None:
+    """What is wrong with ``t`` seconds per frame, or ``None``: it must lie in (0, :data:`MAX_FRAME_TIME`]
+    and be a normal double (``t ≥ 2.2e-308``), so that the frame rate ``1 / t`` and a duration
+    ``n · t`` (``n`` < 2⁶³ frames) are finite numbers."""
+    if not t > 0:
+        return "must be positive (seconds per frame)"
+    if t > MAX_FRAME_TIME:
+        return f"is more than {MAX_FRAME_TIME:g} s per frame (11.6 days): not a frame time"
+    if t < sys.float_info.min:
+        return (f"is subnormal (below {sys.float_info.min:.3g} s): the frame rate 1 / Frame Time "
+                f"would not be a finite number")
+    return None
 
 
 def finite(tok: str, path: str | Path, line: int, what: str) -> float:
-    """:func:`number`, refusing ``inf`` and values too large for a double (``1e400``)."""
-    v = number(tok, path, line, what)
+    """``tok`` by :data:`NUMBER`, refusing ``inf``/``nan`` and values too large for a double (``1e400``)."""
+    if NUMBER.fullmatch(tok) is None:
+        low = tok.lower()
+        if low in _NAN_WORDS:
+            raise IKFileError(path, line, f"NaN is not a valid value in {what}")
+        if low in _INF_WORDS:
+            raise IKFileError(path, line, f"infinite value {tok!r} in {what}")
+        raise IKFileError(path, line, f"bad number {tok!r} in {what} (a number is an optional sign, ASCII "
+                                      f"digits, an optional point and exponent)")
+    v = float(tok)
     if math.isinf(v):
         raise IKFileError(path, line, f"infinite value {tok!r} in {what} (too large for a 64-bit float?)")
     return v

@@ -4,7 +4,7 @@ Both builders return a ``matplotlib.animation.FuncAnimation`` whose frames move 
 :class:`~ikteach.draw.SkeletonArtist` (lean 3D axes, camera fixed on the whole animation).
 
 * :func:`to_html` gives ``anim.to_jshtml()``: a self-contained player (play, step, scrub) that
-  works in a notebook and in the static docs without a kernel (TOOLCHAIN.md);
+  works in a notebook and in the static docs without a kernel (docs/design.md, "The layers");
 * :func:`save` writes ``.gif`` (Pillow), ``.mp4`` (ffmpeg, when installed) or ``.html``.
 
 Long renders show a tqdm progress bar (``progress=None``: when there are more than 50 frames).

@@ -6,13 +6,14 @@ and the overlays) and :meth:`SkeletonArtist.update` moves them with ``set_data_3
 clears the axes. The files' vertical axis is ``y``; the view is set with ``vertical_axis="y"`` so
 data coordinates stay the files' coordinates and the labels are honest.
 
-Overlays (DESIGN.md §2): the Jacobian columns ``∂e/∂θ_k = a_k × (e − p_i)`` drawn at their pivots
-``p_i``, the manipulability ellipsoid ``{J θ̇ : |θ̇| ≤ 1}`` (semi-axes ``σ_i u_i`` from the SVD of
-``J``, i.e. the eigen-decomposition of ``J Jᵀ``) centred at the end point, and the error vector
-``t − e``.
+Overlays (docs/conventions.md, "The Jacobian of an end point"): the Jacobian columns
+``∂e/∂θ_k = a_k × (e − p_i)`` drawn at their pivots ``p_i``, the manipulability ellipsoid
+``{J θ̇ : |θ̇| ≤ 1}`` (semi-axes ``σ_i u_i`` from the SVD of ``J``, i.e. the eigen-decomposition of
+``J Jᵀ``) centred at the end point, and the error vector ``t − e``.
 
-Speed (TOOLCHAIN.md): the cost of a redraw is the 3D axes' panes, grid and tick labels, so the lean
-mode (``lean=True``) turns the chrome off; use it for interaction and animations.
+Speed (measured by ``benchmarks/bench_slider.py``): the cost of a redraw is the 3D axes' panes,
+grid and tick labels, so the lean mode (``lean=True``) turns the chrome off; use it for
+interaction and animations.
 """
 
 from __future__ import annotations
@@ -187,7 +188,7 @@ class SkeletonArtist:
     target
         A point ``t`` to mark (skeleton units).
     lean
-        Axes chrome off (no panes, ticks, labels): the fast mode for interaction (TOOLCHAIN.md).
+        Axes chrome off (no panes, ticks, labels): the fast mode for interaction (``benchmarks/bench_slider.py``).
     names
         Write each bone's name at its midpoint.
     ground

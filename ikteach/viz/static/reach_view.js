@@ -9,7 +9,7 @@
 // last one arrives (`ack`). Without a kernel (a static page), the view shows the solve precomputed
 // for the nearest point of a grid over the reachable region, and says so.
 //
-// Source of reach_view.bundle.js (esbuild with three.js; see build_view.py next to this file).
+// Source of reach_view.bundle.js (esbuild with three.js; see tools/build_view_js.py in the repository).
 
 import {
   AmbientLight, BufferAttribute, BufferGeometry, Color, CylinderGeometry, DirectionalLight, Group,
