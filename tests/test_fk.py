@@ -13,6 +13,7 @@ import warnings
 
 import numpy as np
 import pytest
+import scipy
 from conftest import AMC_ASF, BVH_FILES, amc_text, asf_text, data_path
 from scipy.spatial.transform import Rotation
 
@@ -269,6 +270,9 @@ def _rewrite_asf(text: str, *, seed: int, orientation: tuple[float, float, float
     return "\n".join(base) + "\n", "\n".join(var) + "\n"
 
 
+@pytest.mark.skipif(tuple(int(x) for x in scipy.__version__.split(".")[:2]) < (1, 11),
+                    reason="the test's generator needs SciPy >= 1.11's as_euler at gimbal lock (1.10 is 2e-8 off); "
+                           "ikteach itself does not use scipy.spatial")
 def test_rad_units_other_axis_order_and_shuffled_root_give_same_positions(tmp_path) -> None:
     asf_path = data_path("asf/09-run.asf")
     amc_path = data_path("amc/09_06-run.amc")
