@@ -21,6 +21,7 @@ WILD_AMC_ASF = {
     "wild/asfamc/pyasfamc_test.amc": "wild/asfamc/pyasfamc_test.asf",
 }
 PAIRS = {**AMC_ASF, **WILD_AMC_ASF}
+pytestmark = pytest.mark.filterwarnings("ignore::ikteach.IKFileWarning")  # PyAsfAmc unit words
 
 
 def _rel(p: Path) -> str:
