@@ -62,6 +62,31 @@ def jac_report(sk, theta, chain):  # 2 and 3 together: the report's code
     return J
 
 
+def jac_local_axes(sk, theta, chain):  # 21: the report's listing, columns of the bone's own M
+    fk = ikteach.forward_kinematics(sk, theta)
+    e = fk.end_of(chain.end)
+    pose = ikteach.Pose(sk, theta)
+    J = np.zeros((3, chain.n_dof))
+    for k, (name, dof) in enumerate(chain.dof_names):
+        g, b, a = (pose[name, d] if d in sk.bone(name).dof else 0.0 for d in ("rz", "ry", "rx"))
+        M = ikteach.Rz(g) @ ikteach.Ry(b) @ ikteach.Rx(a)
+        J[:, k] = np.cross(M[:, "xyz".index(dof[1])], e - fk.start_of(name))
+    return J
+
+
+def jac_float32(sk, theta, chain):  # 22
+    return SH.chain_jacobian(sk, theta, chain).astype(np.float32)
+
+
+def pinv_float32(J, tol):  # 22: the report's MatrixXf
+    U, s, Vt = np.linalg.svd(J.astype(np.float32), full_matrices=False)
+    return Vt.T @ np.diag([1 / x if x > tol else 0 for x in s]) @ U.T
+
+
+def pinv_float32_back(J, tol):  # 22, cast back to float64
+    return pinv_float32(J, tol).astype(np.float64)
+
+
 def jac_per_degree(sk, theta, chain):  # 4
     return SH.chain_jacobian(sk, theta, chain) * np.pi / 180
 
@@ -304,6 +329,10 @@ MISTAKES: list[Row] = [
     (PINV4, pinv_every_sigma, (18,), "set 1/σ to 0"),
     (LOOP, _loop("full"), (19,), "full steps"),
     (LOOP, _loop("entries"), (20,), "theta[chain.dof]"),
+    (JAC, jac_local_axes, (21,), "turned into the world"),
+    (JAC, jac_float32, (22,), "float32"),
+    (PINV, pinv_float32, (22,), "float32"),
+    (PINV, pinv_float32_back, (22,), "6 significant digits"),
 ]
 
 

@@ -1,7 +1,7 @@
 """The course's numbered list of IK mistakes: one numbering for notebooks 10 and 11 and the checkers.
 
-Notebook 10 measures mistakes 1–7 (its sections carry these numbers), notebook 11 finds 1, 2, 3, 4 and
-5 in the homework report's code, and every checker message that recognises a mistake starts with
+Notebook 10 measures mistakes 1–7 (its sections carry these numbers), notebook 11 reads the homework
+report's code with 1, 2, 3, 4, 21 and 22, and every checker message that recognises a mistake starts with
 its number and title (:func:`named`), so "mistake 3" means the same thing wherever a student meets
 it. :func:`mistakes_markdown` prints the list (or part of it) as a table for the notebooks.
 """
@@ -87,6 +87,12 @@ MISTAKES: tuple[Mistake, ...] = (
     Mistake(20, "wrong_entries", "the wrong entries of θ updated",
             "theta[:n] (the root's entries) moves instead of the chain's angles",
             "the chain's angles are theta[chain.dof]"),
+    Mistake(21, "local_axes", "the columns of the bone's own rotation M as axes",
+            "column rx/ry/rz of the local M = Rz·Ry·Rx, never turned into the world by G = W_p·C",
+            "a_z = G·e_z, a_y = G·Rz(γ)·e_y, a_x = G·Rz(γ)·Ry(β)·e_x (G = W_p·C)"),
+    Mistake(22, "float32", "single precision (float32)",
+            "about 7 significant digits: the numbers agree with the library's only to ~1e-7",
+            "compute in float64 (NumPy's default, Python's float)"),
 )
 
 

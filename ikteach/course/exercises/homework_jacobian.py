@@ -4,7 +4,7 @@ One test decides and explains (:func:`.column_test.column_test`): a column is ri
 the library's to ``1e-10`` of its length, or when the whole matrix is a finite difference within its
 own truncation and round-off error (then the verdict says it was accepted as a numerical Jacobian).
 A rejected Jacobian is compared with the wrong Jacobians of the course's list of mistakes
-(:mod:`.catalogue`: 2, 3, 4, 7, 14, 15, 16), else described by the columns that fail.
+(:mod:`.catalogue`: 2, 3, 4, 7, 14, 15, 16, 21, 22), else described by the columns that fail.
 """
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ from ...kinematics.chain import Chain
 from ...kinematics.fk import forward_kinematics
 from ...kinematics.jacobian import jacobian
 from ...model.skeleton import Skeleton
-from ._check import Array, Check, Hint, array, call, verdict
+from ._check import Array, Check, Hint, array, call, single, verdict
 from .catalogue import named
 from .column_test import ColumnTest, column_test
 from .homework import poses, problem
@@ -33,7 +33,8 @@ AXIS = {"rx": 0, "ry": 1, "rz": 2}
 def wrong_jacobian(sk: Skeleton, theta: Array, chain: Chain, axes: str = "euler", pivot: str = "own",
                    lever_to: str = "end") -> Array:
     """A Jacobian built with a chosen mistake, for diagnosis: ``axes`` ``"euler"`` (right),
-    ``"R"`` (column rx/ry/rz of ``R = W_p C M``, mistake 3) or ``"W"`` (of ``W_i = W_p C M C⁻¹``);
+    ``"R"`` (column rx/ry/rz of ``R = W_p C M``, mistake 3), ``"W"`` (of ``W_i = W_p C M C⁻¹``) or
+    ``"M"`` (of the local ``M``, mistake 21);
     ``pivot`` ``"own"`` (right), ``"next"`` (the bone's end) or ``"parent"`` (the parent's start),
     mistake 15; ``lever_to`` ``"end"`` (``e``, right) or ``"bone"`` (the bone's end, mistake 2)."""
     fk = forward_kinematics(sk, theta)
@@ -43,7 +44,11 @@ def wrong_jacobian(sk: Skeleton, theta: Array, chain: Chain, axes: str = "euler"
     else:
         k = np.array([AXIS.get(d, 0) for _, d in chain.dof_names])
         W = fk.rotation[b]
-        R = W @ sk.C[b] if axes == "R" else W
+        R = {"R": W @ sk.C[b], "W": W}.get(axes)
+        if R is None:  # "M": the local rotation, M = (W_p C)ᵀ · W_p C M
+            p = sk.parent[b]
+            G = np.where((p >= 0)[:, None, None], fk.rotation[np.maximum(p, 0)], np.eye(3)) @ sk.C[b]
+            R = np.transpose(G, (0, 2, 1)) @ W @ sk.C[b]
         a = R[np.arange(len(b)), :, k]
     parent = np.where(sk.parent[b] >= 0, sk.parent[b], b)
     p = {"own": fk.start[b], "next": fk.end[b], "parent": fk.start[parent]}[pivot]
@@ -88,6 +93,10 @@ def _candidates(sk: Skeleton, theta: Array, chain: Chain, J: Array) -> list[tupl
         (w(sk, theta, chain, "W"), named("matrix_columns", "your axes are columns of the bone's world "
                                          "rotation W_i = W_p·C·M·C⁻¹; the angles turn about their Euler axes "
                                          "in G = W_p·C: a_z = G·e_z, a_y = G·Rz(γ)·e_y, a_x = G·Rz(γ)·Ry(β)·e_x")),
+        (w(sk, theta, chain, "M"), named("local_axes", "your axes are columns of the bone's local rotation "
+                                         "M: they must be turned into the world by G = W_p·C and carry only the "
+                                         "rotations applied after their angle: a_z = G·e_z, a_y = G·Rz(γ)·e_y, "
+                                         "a_x = G·Rz(γ)·Ry(β)·e_x")),
         (w(sk, theta, chain, pivot="next"), named("pivot_off_by_one", "your lever arm starts at the bone's "
                                                   "end (the next bone's start); the DOF turns about its own "
                                                   "bone's start p_i = fk.start_of(bone)")),
@@ -149,6 +158,7 @@ def check_chain_jacobian(fn: Callable[..., Any], quiet: bool = False) -> Check:
                                  f"chain has {chain.n_dof} DOF: one column per DOF in chain.dof_names (a bone "
                                  "such as rradius turns about one axis only)"))
             got = array(raw, want.shape, f"the 3 × {chain.n_dof} Jacobian, one column per chain.dof_names entry")
+            single(raw, "J")
             t = _test(sk, theta, chain, got, want)
             if not t.passed:
                 _reason(sk, theta, chain, got, want, t)

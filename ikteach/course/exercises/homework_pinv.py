@@ -3,7 +3,7 @@
 The cases come full-rank first (the homework's J and two made-up ones), then a J of rank 2 with
 ``σ = 1e-8 ≤ tol``: a formula right for any full-rank J — ``Jᵀ(JJᵀ)⁻¹``, or ``V Σ⁻¹ Uᵀ`` without
 the cut — passes the first three and breaks only there, and the message says so (mistakes 11 and
-18 of :mod:`.catalogue`). The other wrong pseudoinverses of the list (1, 5, 12, 13) are matched by
+18 of :mod:`.catalogue`). The other wrong pseudoinverses of the list (1, 5, 12, 13, 22) are matched by
 their matrices, else by their symptoms (``J·J⁺`` a rotation; huge entries).
 """
 
@@ -16,7 +16,7 @@ import numpy as np
 
 from ...ik.rules import pinv_matrix
 from ...kinematics.jacobian import jacobian
-from ._check import Array, Check, Hint, array, call, close, verdict
+from ._check import Array, Check, Hint, array, call, close, single, verdict
 from .catalogue import named, ref
 from .homework import problem
 
@@ -84,6 +84,10 @@ def _symptom(J: Array, tol: float, got: Array, full_rank_passed: bool) -> NoRetu
     if huge:
         raise Hint(named("normal_equations", f"your J⁺ has entries up to {np.abs(got).max():.3g}: you inverted a "
                          f"singular matrix — {_NORMAL.format(m=m, n=n)}; use J⁺ = V Σ⁺ Uᵀ with the cut σ_i > tol"))
+    if close(got, pinv_matrix(J, tol), rtol=1e-5, atol=1e-7):
+        raise Hint(named("float32", "your J⁺ agrees with V Σ⁺ Uᵀ to about 6 significant digits only (largest "
+                         f"difference {np.abs(got - pinv_matrix(J, tol)).max():.2g}): the symptom of single "
+                         "precision; compute in float64"))
     if np.allclose(JJp @ JJp.T, np.eye(m), atol=1e-6) and not np.allclose(JJp, np.eye(m), atol=1e-6):
         raise Hint(named("no_transpose", "J·J⁺ is a rotation but not the identity: the symptom of " + _NO_T.format(
             off=float(np.linalg.norm(JJp - np.eye(m))))))
@@ -120,6 +124,7 @@ def _answer(fn: Callable[..., Any], J: Array, tol: float, full_rank_passed: bool
         if full_rank_passed:
             raise _no_tol(J, tol, "your J⁺ has NaN or inf")
         raise Hint(named("normal_equations", "your J⁺ has NaN or inf: " + _NORMAL.format(m=3, n=J.shape[1])))
+    single(raw, "J⁺")
     return array(raw, (J.shape[1], 3), f"the {J.shape[1]} × 3 pseudoinverse")
 
 
