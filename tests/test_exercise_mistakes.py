@@ -499,3 +499,29 @@ def _past_tol(sk, th0, t, ch, jac, pinv, step, tol, mi):
         _, more = SH.ik_loop(sk, theta, t, ch, jac, pinv, step, 0.0, 1)
         errors = np.append(errors, more[-1])
     return theta, errors
+
+
+# -- one numbering in the notebooks ------------------------------------------------------------------
+NOTEBOOK_10 = Path(__file__).resolve().parent.parent / "notebooks" / "10_common_mistakes.ipynb"
+
+
+def test_notebook_10_numbers_its_mistakes_as_the_catalogue_and_prints_it() -> None:
+    import nbformat
+
+    cells = nbformat.read(NOTEBOOK_10, as_version=4).cells
+    heads = [re.match(r"## Mistake (\d+) · ", c.source) for c in cells if c.cell_type == "markdown"]
+    numbers = [int(m.group(1)) for m in heads if m]
+    assert numbers == list(range(1, 8))
+    code = "\n".join(c.source for c in cells if c.cell_type == "code")
+    assert code.count("ex.mistakes_markdown(") == 2
+    shown = set(range(1, 8)) | {m.number for m in CAT.MISTAKES if m.number > 7}
+    assert shown == {m.number for m in CAT.MISTAKES}
+
+
+def test_the_catalogue_table_has_one_row_per_mistake() -> None:
+    rows = CAT.mistakes_markdown().splitlines()[2:]
+    assert [int(r.split("|")[1]) for r in rows] == [m.number for m in CAT.MISTAKES]
+    assert all(r.count("|") == 5 for r in rows)
+    assert [m.number for m in CAT.MISTAKES] == list(range(1, len(CAT.MISTAKES) + 1))
+    with pytest.raises(KeyError):
+        CAT.mistake(99)

@@ -8,6 +8,7 @@ it. :func:`mistakes_markdown` prints the list (or part of it) as a table for the
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 __all__ = ["Mistake", "MISTAKES", "mistake", "named", "ref", "mistakes_markdown"]
@@ -115,7 +116,7 @@ def named(key: int | str, text: str) -> str:
     return f"{ref(key)}: {text}"
 
 
-def mistakes_markdown(numbers: tuple[int, ...] | list[int] | None = None) -> str:
+def mistakes_markdown(numbers: Iterable[int] | None = None) -> str:
     """The list as a Markdown table (``numbers`` picks some, in that order)."""
     chosen = [mistake(n) for n in numbers] if numbers is not None else list(MISTAKES)
     rows = ["| # | mistake | symptom | fix |", "|---|---|---|---|"]
