@@ -126,6 +126,30 @@ def jac_pivot_parent(sk, theta, chain):  # 15: the pivot one bone up
     return np.array(cols).T
 
 
+def jac_lever_to_target(sk, theta, chain):  # 8: the target instead of the end point
+    fk = ikteach.forward_kinematics(sk, theta)
+    a = _euler_axes(sk, theta, chain)
+    t = problem()[3]
+    return np.array([np.cross(a[k], t - fk.start_of(n)) for k, (n, _) in enumerate(chain.dof_names)]).T
+
+
+def jac_one_pivot(sk, theta, chain):  # 15: the chain's first bone as every pivot
+    fk = ikteach.forward_kinematics(sk, theta)
+    r = fk.end_of(chain.end) - fk.start_of(chain.start)
+    return np.cross(_euler_axes(sk, theta, chain), r).T
+
+
+def jac_frame_columns(sk, theta, chain):  # 3: the columns of G = W_p C
+    fk = ikteach.forward_kinematics(sk, theta)
+    e = fk.end_of(chain.end)
+    J = np.zeros((3, chain.n_dof))
+    for k, (name, dof) in enumerate(chain.dof_names):
+        b = sk.bone(name)
+        G = (fk.rotation_of(b.parent) if b.parent else np.eye(3)) @ b.C
+        J[:, k] = np.cross(G[:, "xyz".index(dof[1])], e - fk.start_of(name))
+    return J
+
+
 def jac_matrix_order(sk, theta, chain):  # 16: each bone's columns in matrix order rz, ry, rx
     J = SH.chain_jacobian(sk, theta, chain)
     order: list[int] = []
@@ -324,6 +348,9 @@ MISTAKES: list[Row] = [
     (JAC, jac_pivot_next, (15,), "the bone's end"),
     (JAC, jac_pivot_parent, (15,), "parent bone's start"),
     (JAC, jac_matrix_order, (16,), "chain.dof_names"),
+    (JAC, jac_lever_to_target, (8,), "runs to the target"),
+    (JAC, jac_one_pivot, (15,), "chain's first bone"),
+    (JAC, jac_frame_columns, (3,), "G = W_p·C"),
     (LOOP, _loop("no_fk"), (17,), "never changes"),
     (LOOP, _loop("linear"), (17,), "linear model"),
     (PINV4, pinv_every_sigma, (18,), "set 1/σ to 0"),
@@ -488,6 +515,8 @@ def test_every_hint_of_the_homework_checkers_is_reached() -> None:
     LOOP(lambda *a: SH.ik_loop(*a[:6], 0.9 * a[6], *a[7:]), quiet=True)
     LOOP(lambda *a: _past_tol(*a), quiet=True)
     LOOP(lambda *a: _loop("sign")(*a[:6], 1.3 * a[6], *a[7:]), quiet=True)  # grows, not the listed run
+    LOOP(lambda *a: (SH.ik_loop(*a)[0], SH.ik_loop(*a)[1][1:]), quiet=True)
+    LOOP(lambda *a: (SH.ik_loop(*a)[0], np.repeat(SH.ik_loop(*a)[1], 3)), quiet=True)
     missed = sorted(set().union(*map(_sites, HOMEWORK)) - _check.RAISED)
     lines = [f"{Path(f).name}:{n}: {Path(f).read_text().splitlines()[n - 1].strip()}" for f, n in missed]
     assert not missed, "hint branches no wrong answer reaches:\n" + "\n".join(lines)

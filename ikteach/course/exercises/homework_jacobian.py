@@ -34,9 +34,10 @@ def wrong_jacobian(sk: Skeleton, theta: Array, chain: Chain, axes: str = "euler"
                    lever_to: str = "end") -> Array:
     """A Jacobian built with a chosen mistake, for diagnosis: ``axes`` ``"euler"`` (right),
     ``"R"`` (column rx/ry/rz of ``R = W_p C M``, mistake 3), ``"W"`` (of ``W_i = W_p C M C⁻¹``) or
-    ``"M"`` (of the local ``M``, mistake 21);
-    ``pivot`` ``"own"`` (right), ``"next"`` (the bone's end) or ``"parent"`` (the parent's start),
-    mistake 15; ``lever_to`` ``"end"`` (``e``, right) or ``"bone"`` (the bone's end, mistake 2)."""
+    ``"M"`` (of the local ``M``, mistake 21) or ``"G"`` (of ``G = W_p C``, 3); ``pivot`` ``"own"``
+    (right), ``"next"`` (the bone's end), ``"parent"`` (the parent's start) or ``"first"`` (the
+    chain's first bone for all), mistake 15; ``lever_to`` ``"end"`` (``e``, right), ``"bone"`` (the
+    bone's end, mistake 2) or ``"target"`` (the homework's target, 8)."""
     fk = forward_kinematics(sk, theta)
     b = sk.dof_bone[chain.dof]
     if axes == "euler":
@@ -44,15 +45,16 @@ def wrong_jacobian(sk: Skeleton, theta: Array, chain: Chain, axes: str = "euler"
     else:
         k = np.array([AXIS.get(d, 0) for _, d in chain.dof_names])
         W = fk.rotation[b]
-        R = {"R": W @ sk.C[b], "W": W}.get(axes)
+        par = sk.parent[b]
+        G = np.where((par >= 0)[:, None, None], fk.rotation[np.maximum(par, 0)], np.eye(3)) @ sk.C[b]
+        R = {"R": W @ sk.C[b], "W": W, "G": G}.get(axes)
         if R is None:  # "M": the local rotation, M = (W_p C)ᵀ · W_p C M
-            p = sk.parent[b]
-            G = np.where((p >= 0)[:, None, None], fk.rotation[np.maximum(p, 0)], np.eye(3)) @ sk.C[b]
             R = np.transpose(G, (0, 2, 1)) @ W @ sk.C[b]
         a = R[np.arange(len(b)), :, k]
     parent = np.where(sk.parent[b] >= 0, sk.parent[b], b)
-    p = {"own": fk.start[b], "next": fk.end[b], "parent": fk.start[parent]}[pivot]
-    tip = fk.end[b] if lever_to == "bone" else fk.end_of(chain.end)[None, :]
+    first = fk.start_of(chain.start)[None, :]
+    p = {"own": fk.start[b], "next": fk.end[b], "parent": fk.start[parent], "first": first}[pivot]
+    tip = {"bone": fk.end[b], "target": problem()[3][None, :]}.get(lever_to, fk.end_of(chain.end)[None, :])
     return np.asarray(np.cross(a, tip - p).T, dtype=float)
 
 
@@ -97,6 +99,14 @@ def _candidates(sk: Skeleton, theta: Array, chain: Chain, J: Array) -> list[tupl
                                          "M: they must be turned into the world by G = W_p·C and carry only the "
                                          "rotations applied after their angle: a_z = G·e_z, a_y = G·Rz(γ)·e_y, "
                                          "a_x = G·Rz(γ)·Ry(β)·e_x")),
+        (w(sk, theta, chain, "G"), named("matrix_columns", "your axes are the columns of G = W_p·C: right for "
+                                         "the angle applied last (rz) only; the outer rotations turn the inner "
+                                         "axes: a_y = G·Rz(γ)·e_y, a_x = G·Rz(γ)·Ry(β)·e_x")),
+        (w(sk, theta, chain, lever_to="target"), named("target_for_error", "your lever arm runs to the target "
+                                                       "t; the column is the velocity of the end point: "
+                                                       "a × (e − p_i) with e = the chain's end")),
+        (w(sk, theta, chain, pivot="first"), named("pivot_off_by_one", "every lever arm starts at the chain's "
+                                                   "first bone; each DOF turns about its own bone's start p_i")),
         (w(sk, theta, chain, pivot="next"), named("pivot_off_by_one", "your lever arm starts at the bone's "
                                                   "end (the next bone's start); the DOF turns about its own "
                                                   "bone's start p_i = fk.start_of(bone)")),

@@ -118,6 +118,11 @@ def _loop_reason(errors: Array, theta: Any, want: Array, step: float, max_iter: 
     if (why := _named_loop(errors, step)) is not None and not close(errors[:PREFIX], want[:PREFIX], rtol=1e-6):
         raise Hint(why)
     _symptom(errors, theta, step, max_iter)
+    if len(errors) == len(want) - 1 and close(errors, want[1:], rtol=1e-6):
+        raise Hint("your errors are right but the first is missing: errors starts with |e| before the first "
+                   "update (iterations + 1 values)")
+    if len(errors) == 3 * len(want):
+        raise Hint("your errors hold 3 numbers per iteration: store the length |e| = np.linalg.norm(e), not e")
     if len(errors) > max_iter + 1:
         raise Hint(f"you made {len(errors) - 1} updates; stop after max_iter = {max_iter}")
     if abs(len(errors) - len(want)) == 1 and close(errors[: min(len(errors), len(want))], want[: len(errors)]):
