@@ -22,6 +22,7 @@ from __future__ import annotations
 import argparse
 import csv
 import json
+import os
 import sys
 import warnings
 from collections.abc import Callable, Sequence
@@ -314,18 +315,32 @@ def _cmd_fk(args: argparse.Namespace) -> int:
 
 
 def _args_app(p: argparse.ArgumentParser) -> None:
-    p.add_argument("notebook", nargs="?", help="notebook to serve (default: the reach panel page of ikteach)")
+    p.add_argument("notebook", nargs="?", help="notebook to serve with Voilà (default: the reach page, solved in "
+                                               "the browser, without kernels)")
     p.add_argument("--port", type=int, default=8866, help="TCP port (default 8866; 0 picks a free one)")
     p.add_argument("--ip", default="127.0.0.1", help="address to listen on (default 127.0.0.1; 0.0.0.0: a classroom)")
     p.add_argument("--open", action="store_true", help="open the page in the default browser")
-    p.add_argument("--cull-idle", type=int, default=600, metavar="S",
-                   help="shut a kernel down after S seconds without activity (default 600)")
+    p.add_argument("--asf", help="the class's skeleton (sets IKTEACH_ASF; default the bundled humanoid)")
+    p.add_argument("--amc", help="its motion, for the start pose (sets IKTEACH_AMC)")
+    p.add_argument("--scale", type=float, help="length scale of the ASF (sets IKTEACH_SCALE, e.g. 0.4)")
+    p.add_argument("--voila", action="store_true",
+                   help="serve the packaged reach page with Voilà (a kernel per visitor)")
+    p.add_argument("--cull-idle", type=int, default=40, metavar="S",
+                   help="Voilà: shut a kernel without a connection down after S seconds (default 40)")
 
 
 def _cmd_app(args: argparse.Namespace) -> int:
-    from .app import serve  # Voila is an extra: imported only here
+    from .app import serve  # Voila is an extra: imported only in that mode
 
-    return serve(args.notebook, port=args.port, ip=args.ip, open_browser=args.open, cull_idle_s=args.cull_idle)
+    for name, value in (("IKTEACH_ASF", args.asf), ("IKTEACH_AMC", args.amc)):
+        if value is not None:
+            if not Path(value).is_file():
+                raise InputError(f"--{name[8:].lower()} {value}: no such file")
+            os.environ[name] = str(Path(value).resolve())
+    if args.scale is not None:
+        os.environ["IKTEACH_SCALE"] = repr(float(args.scale))
+    return serve(args.notebook, port=args.port, ip=args.ip, open_browser=args.open, cull_idle_s=args.cull_idle,
+                 voila=args.voila)
 
 
 # -- reach / play (animations) --------------------------------------------------------------------

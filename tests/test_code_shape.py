@@ -19,7 +19,7 @@ import pytest
 
 PKG = Path(__file__).resolve().parent.parent / "ikteach"
 LAYERS = ["errors", "model", "io", "kinematics", "ik", "analysis", "viz", "course", "top"]
-TOP = {"cli", "app", "__main__", "__init__"}
+TOP = {"cli", "app", "app_static", "voila_launch", "__main__", "__init__"}
 KERNEL_EXCEPTION = {"kinematics/kernel.py"}
 MAX_COMPLEXITY = 15
 MAX_BODY_LINES = 60

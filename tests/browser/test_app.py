@@ -1,4 +1,4 @@
-"""The classroom app (``ikteach app``: Voilà on the packaged page) in a real browser.
+"""The classroom app with kernels (``ikteach app --voila``: Voilà on the packaged page) in a real browser.
 
 One server for the module, warmed up (its preheated kernel has run the page). Then: the first view
 within 3 s; only a title, help and the panel (no code, no repr, no exercise output); a key press on
@@ -50,8 +50,8 @@ def classroom(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Server]:
     port = free_port()
     script = Path(sys.executable).parent / "ikteach"
     # idle kernels (a tab closed before its kernel connected) are shut down after 20 s here
-    cmd = ([str(script), "app", "--port", str(port), "--cull-idle", "20"] if script.exists()
-           else [sys.executable, "-m", "ikteach", "app", "--port", str(port), "--cull-idle", "20"])
+    cmd = ([str(script), "app", "--voila", "--port", str(port), "--cull-idle", "20"] if script.exists()
+           else [sys.executable, "-m", "ikteach", "app", "--voila", "--port", str(port), "--cull-idle", "20"])
     url = f"http://127.0.0.1:{port}/"
     server = start_server(cmd, url + "voila/static/voila.js", tmp_path_factory.mktemp("app") / "app.log",
                           cwd=tmp_path_factory.mktemp("app-cwd"), env=clean_env(), timeout=120, url=url)

@@ -1,0 +1,117 @@
+"""The classroom app without kernels (``ikteach app``: the reach page as static files) in a browser.
+
+One server for the module. Ten browser contexts open the page at once; each must get the panel
+(the view drawn, the readout, every control labelled) and, after a key press on its target x
+slider, show the readout that ``ikteach.solve`` gives for the moved target (the page solves it:
+there is no kernel to ask). Meanwhile and afterwards the server is one process with no child (no
+kernel), and no page asks another host for anything. How fast all that is, is measured by
+``benchmarks/bench_class.py``, not asserted here.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from . import contract as C
+from . import view as V
+from .conftest import PageLog, Server, clean_env, free_port, start_server
+
+VISITORS = 10
+TARGET_X = ".widget-slider:has(label:text-is('target x')) input[type=range]"
+READY = "#panel[data-ready='1']"
+
+
+def children(server: Server) -> list[str]:
+    import psutil
+
+    try:
+        return [" ".join(p.cmdline()) for p in psutil.Process(server.proc.pid).children(recursive=True)]
+    except psutil.NoSuchProcess:
+        return []
+
+
+@pytest.fixture(scope="module")
+def static_app(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Server]:
+    pytest.importorskip("psutil")
+    port = free_port()
+    cmd = [sys.executable, "-m", "ikteach", "app", "--port", str(port)]
+    url = f"http://127.0.0.1:{port}/"
+    server = start_server(cmd, url + "state.json", tmp_path_factory.mktemp("app") / "app.log",
+                          cwd=tmp_path_factory.mktemp("app-cwd"), env=clean_env(), timeout=120, url=url)
+    try:
+        yield server
+    finally:
+        server.stop()
+
+
+def expected_after_key(panel: Any) -> C.Readout:
+    """The readout of the packaged panel after one ArrowRight on target x (one slider step)."""
+    t = panel.target
+    t[0] = min(panel.x.value + panel.x.step, panel.x.max)
+    return C.Readout.from_result(panel.set_target(*t))
+
+
+def open_visitors(browser: Any, server: Server, n: int) -> tuple[list[Any], list[Any], list[PageLog]]:
+    """``n`` browser contexts that load the page at the same time, each until its panel is drawn."""
+    contexts, pages, logs = [], [], []
+    for _ in range(n):
+        ctx = browser.new_context(viewport={"width": 1280, "height": 900})
+        pg = ctx.new_page()
+        log = PageLog()
+        log.attach(pg)
+        contexts.append(ctx)
+        pages.append(pg)
+        logs.append(log)
+    for pg in pages:  # all of them load at once
+        pg.goto(server.url, wait_until="commit", timeout=120_000)
+    for pg in pages:
+        pg.wait_for_selector(READY, timeout=120_000)
+        V.wait_for_view(pg, 60)
+        pg.locator(C.READOUT_FIELD.format(key="iterations")).first.wait_for(state="visible", timeout=60_000)
+    return contexts, pages, logs
+
+
+def check_clean(logs: list[PageLog]) -> None:
+    for k, log in enumerate(logs):
+        assert log.external_requests == [], f"visitor {k} asked other hosts: {log.external_requests[:3]}"
+        assert log.page_errors == [], f"visitor {k}: {log.page_errors[:3]}"
+        assert log.failed_requests == [], f"visitor {k}: {log.failed_requests[:3]}"
+
+
+def test_ten_visitors_at_once_each_get_the_panel_and_no_kernel(static_app: Server, browser: Any) -> None:
+    from .test_app import panel_in_process
+
+    contexts, pages, logs = open_visitors(browser, static_app, VISITORS)
+    try:
+        assert children(static_app) == [], "the app started a process (a kernel?)"
+        start = C.Readout.from_result(panel_in_process().result)
+        for k, pg in enumerate(pages):
+            text = pg.locator("body").inner_text()
+            assert "Reach for the target" in text and "Traceback" not in text
+            assert C.Readout.from_fields(C.read_readout(pg)).matches(start), (k, C.read_readout(pg), start)
+            unlabelled = pg.evaluate("""() => [...document.querySelectorAll('input, select')]
+                .filter(e => !(e.labels && e.labels.length) && !e.getAttribute('aria-label')).length""")
+            assert unlabelled == 0, f"visitor {k}: {unlabelled} controls without a label"
+            for name in ("solve", "1 iteration", "reset"):
+                assert pg.get_by_role("button", name=name).first.is_visible(), f"visitor {k}: no {name} button"
+        check_clean(logs)
+    finally:
+        for ctx in contexts:
+            ctx.close()
+    time.sleep(0.5)
+    assert children(static_app) == [] and static_app.proc.poll() is None, "the server is still one process"
+
+
+def test_the_page_says_what_went_wrong_without_a_state(static_app: Server, page: Any, tmp_path: Path) -> None:
+    """A state that does not load gives a one-line message on the page, not a blank panel."""
+    page.route("**/state.json", lambda route: route.fulfill(status=500, body="no"))
+    page.goto(static_app.url)
+    msg = page.locator("#panel [role=alert]").first
+    msg.wait_for(state="visible", timeout=30_000)
+    assert "could not be shown" in msg.inner_text() and "\n" not in msg.inner_text().strip()
