@@ -198,10 +198,19 @@ def check_frames(sk: ik.Skeleton, chain: ik.Chain, kin: ChainKinematics, fk: ik.
         assert kin.drives_of[step] == drives[i]
 
 
+def seed_of(name: str) -> int:
+    """A fixed seed per case (``hash(str)`` changes from one Python process to the next)."""
+    return int.from_bytes(hashlib.sha256(name.encode()).digest()[:4], "little")
+
+
+def test_seeds_are_fixed() -> None:
+    assert seed_of("planar_arm") == seed_of("planar_arm") == 0x33f2f106
+
+
 @pytest.mark.parametrize("name", list(CASES))
 def test_kernel_equals_the_reference_on_every_bone(name: str) -> None:
     sk = CASES[name]()
-    rng = np.random.default_rng(abs(hash(name)) % 2**32)
+    rng = np.random.default_rng(seed_of(name))
     checked = 0
     for end in sk.names:
         for n, chain in enumerate(chains(sk, end, rng)):
