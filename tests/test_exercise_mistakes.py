@@ -24,7 +24,7 @@ import scipy.linalg
 
 import ikteach
 from ikteach.course import exercises as X
-from ikteach.course.exercises import _check, homework_jacobian, homework_loop, homework_pinv
+from ikteach.course.exercises import _check, homework, homework_jacobian, homework_loop, homework_pinv
 from ikteach.course.exercises import catalogue as CAT
 from ikteach.course.exercises import solutions_homework as SH
 from ikteach.course.exercises.homework import problem
@@ -479,7 +479,7 @@ def test_a_rejected_jacobian_names_at_least_one_failing_column(scale, seed) -> N
 
 
 # -- every hint of the homework checkers is reached ------------------------------------------------------
-HOMEWORK = [Path(m.__file__) for m in (homework_jacobian, homework_pinv, homework_loop)]
+HOMEWORK = [Path(m.__file__) for m in (homework, homework_jacobian, homework_pinv, homework_loop)]
 
 
 def _sites(path: Path) -> set[tuple[str, int]]:

@@ -15,8 +15,6 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from .catalogue import named
-
 Array = NDArray[np.float64]
 
 
@@ -95,10 +93,3 @@ def array(x: Any, shape: tuple[int, ...], what: str) -> Array:
 def close(a: Any, b: Any, rtol: float = 1e-7, atol: float = 1e-9) -> bool:
     return bool(np.shape(a) == np.shape(b) and np.allclose(a, b, rtol=rtol, atol=atol))
 
-
-def single(raw: Any, what: str) -> None:
-    """A hint when the student's ``what`` came back in single precision (mistake 22, float32)."""
-    if getattr(raw, "dtype", None) == np.float32:
-        raise Hint(named("float32", f"your {what} is float32, about 7 significant digits, so it cannot "
-                         "agree with the library's float64 to the last digit; compute in float64 (NumPy's "
-                         "default)"))

@@ -9,6 +9,7 @@ course's numbered list (:mod:`.catalogue`) by their symptoms, alone or together.
 from __future__ import annotations
 
 import functools
+from typing import Any
 
 import numpy as np
 
@@ -17,9 +18,10 @@ from ...kinematics.chain import Chain
 from ...model.skeleton import Skeleton
 from ..homework import homework_setup
 from ..setup import course_setup
-from ._check import Array
+from ._check import Array, Hint
+from .catalogue import named
 
-__all__ = ["problem", "poses"]
+__all__ = ["problem", "poses", "single"]
 
 
 @functools.lru_cache(maxsize=1)
@@ -41,3 +43,11 @@ def poses() -> list[Array]:
         th[chain.dof] += np.random.default_rng(seed).uniform(-0.6, 0.6, chain.n_dof)
         out.append(th)
     return out
+
+
+def single(raw: Any, what: str) -> None:
+    """A hint when the student's ``what`` came back in single precision (mistake 22, float32)."""
+    if getattr(raw, "dtype", None) == np.float32:
+        raise Hint(named("float32", f"your {what} is float32, about 7 significant digits, so it cannot "
+                         "agree with the library's float64 to the last digit; compute in float64 (NumPy's "
+                         "default)"))

@@ -20,10 +20,10 @@ from ...kinematics.chain import Chain
 from ...kinematics.fk import forward_kinematics
 from ...kinematics.jacobian import jacobian
 from ...model.skeleton import Skeleton
-from ._check import Array, Check, Hint, array, call, single, verdict
+from ._check import Array, Check, Hint, array, call, verdict
 from .catalogue import named
 from .column_test import ColumnTest, column_test
-from .homework import poses, problem
+from .homework import poses, problem, single
 
 __all__ = ["check_chain_jacobian", "wrong_jacobian"]
 

@@ -16,9 +16,9 @@ import numpy as np
 
 from ...ik.rules import pinv_matrix
 from ...kinematics.jacobian import jacobian
-from ._check import Array, Check, Hint, array, call, close, single, verdict
+from ._check import Array, Check, Hint, array, call, close, verdict
 from .catalogue import named, ref
-from .homework import problem
+from .homework import problem, single
 
 __all__ = ["check_homework_pinv", "svd_pinv"]
 
