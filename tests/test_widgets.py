@@ -228,6 +228,7 @@ def test_course_files(data):
 
 
 def test_live_path_uses_ipympl_canvases():
+    pytest.importorskip("ipympl", reason="ipympl is the [lab] extra's live backend")
     code = (
         "import matplotlib; matplotlib.use('module://ipympl.backend_nbagg')\n"
         "import ikteach, numpy as np\n"
