@@ -156,7 +156,16 @@ def exercises_markdown(rows: list[Exercise]) -> str:
             else:
                 parts += ["", "## Not yet in a notebook", ""]
         parts += [f"**{e.title or e.checker}** (checker `{e.checker}`)", f": {_markdown_text(e.practises)}", ""]
-    return "\n".join(parts).lstrip() + "\n"
+    return "\n".join(parts).lstrip() + "\n" + mistakes_section()
+
+
+def mistakes_section() -> str:
+    """The course's numbered mistakes (``ikteach.course.exercises.MISTAKES``) as a section: the
+    numbers notebooks 10 and 11 and the checkers' messages use."""
+    table = importlib.import_module(EXERCISES_PACKAGE).mistakes_markdown()
+    return ("\n## The numbered mistakes\n\nA checker that recognises a mistake starts its message with its "
+            "number, `mistake N (…)`; notebook 10 measures 1–7 "
+            "(its sections carry these numbers).\n\n" + table + "\n")
 
 
 def solutions_markdown(rows: list[Exercise]) -> str:

@@ -554,3 +554,14 @@ def test_the_catalogue_table_has_one_row_per_mistake() -> None:
     assert [m.number for m in CAT.MISTAKES] == list(range(1, len(CAT.MISTAKES) + 1))
     with pytest.raises(KeyError):
         CAT.mistake(99)
+
+
+def test_the_exercises_page_lists_the_numbered_mistakes() -> None:
+    import sys
+
+    sys.path.insert(0, str(NOTEBOOK_10.parent.parent / "docs"))
+    course_pages = pytest.importorskip("course_pages")
+    page = course_pages.exercises_markdown([])
+    assert "## The numbered mistakes" in page
+    for m in CAT.MISTAKES:
+        assert f"| {m.number} | {m.title} |" in page
