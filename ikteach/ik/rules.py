@@ -331,8 +331,9 @@ def pinv_nullspace(J: Array, e: Array, *, phi: Array | None = None, tol: float =
 
 SOLVERS: dict[str, Rule] = {r.name: r for r in (
     transpose, pinv, lstsq, numpy_pinv, normal, dls, dls_svd, sdls, lm_sugihara, lm_chan, pinv_nullspace)}
-"""Name → Δθ rule (a callable :class:`Rule`). ``"lm"`` is Sugihara's; ``"ccd"`` (not a Jacobian
-rule) is a step of its own (:mod:`ikteach.ik.ccd`) and listed in :data:`METHODS`."""
+"""Name → Δθ rule (a callable :class:`Rule`). ``"lm"`` is Sugihara's; ``"ccd"`` and ``"fabrik"``
+(not Jacobian rules) are steps of their own (:mod:`ikteach.ik.ccd`, :mod:`ikteach.ik.fabrik`) and
+listed in :data:`METHODS`."""
 
-METHODS: tuple[str, ...] = (*SOLVERS, "ccd")
+METHODS: tuple[str, ...] = (*SOLVERS, "ccd", "fabrik")
 """Every ``method=`` that :func:`ikteach.solve` accepts."""

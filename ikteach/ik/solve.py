@@ -3,13 +3,13 @@
 Each iteration (Buss 2004, §4)::
 
     e  = t − x(θ)                      (stacked over effectors)
-    θ  ← step(θ, e, J(θ))              (a Jacobian rule's Δθ, sized and clipped, or a CCD sweep)
+    θ  ← step(θ, e, J(θ))              (a Jacobian rule's Δθ, sized and clipped; a CCD sweep; FABRIK)
 
 until a stop rule ends it. The parts, each in its own module of :mod:`ikteach.ik`:
 
 * :mod:`~ikteach.ik.problem` — the chain, the start pose, the target(s), the limits, checked once;
 * :mod:`~ikteach.ik.step` — the move (:mod:`~ikteach.ik.rules` for ``Δθ``, :mod:`~ikteach.ik.ccd`,
-  :mod:`~ikteach.ik.linesearch`);
+  :mod:`~ikteach.ik.fabrik`, :mod:`~ikteach.ik.linesearch`);
 * :mod:`~ikteach.ik.stopping` — converged, max_iter, stalled, diverged, unreachable, limits,
   singular, numerical: the one definition, shared with :func:`ikteach.solve_batch`;
 * :mod:`~ikteach.ik.trace` — the history and the best pose (a NaN/inf pose is never returned).
@@ -91,7 +91,8 @@ def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain:
     target : ``(3,)`` for one effector, ``(n_effectors, 3)`` for several; pinned bones are filled
         in from the start pose, so give targets for ``chain.ends`` only or for all effectors.
     chain : a :class:`Chain`, or give ``start=`` / ``end=``.
-    method : a name in :data:`ikteach.SOLVERS` or ``"ccd"``, or a function ``rule(J, e, **params)``.
+    method : a name in :data:`ikteach.SOLVERS`, ``"ccd"`` or ``"fabrik"``, or a function
+        ``rule(J, e, **params)``.
     step : the factor on Δθ (dimensionless). tol : stop when ``|e| < tol`` (length units).
     lam : damping λ for ``dls``/``dls_svd`` (length units; default 0.1) and ``lm_chan`` (default 1).
     clamp_error : Buss's clamp, ``e ← e · min(1, D_max/|e|)``. clamp_angle : max ``|Δθ_k|`` (rad).

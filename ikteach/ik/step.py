@@ -1,4 +1,5 @@
-"""One iteration's move of the pose: a Jacobian rule's ``Δθ`` (or a CCD sweep), sized and clipped.
+"""One iteration's move of the pose: a Jacobian rule's ``Δθ`` (or a CCD sweep, or a FABRIK
+iteration), sized and clipped.
 
 For a Jacobian rule (Buss 2004, §4)::
 
@@ -29,6 +30,7 @@ from ..errors import ParameterError
 from ..kinematics.chain import Chain
 from ..model.skeleton import Skeleton
 from .ccd import ccd_sweep
+from .fabrik import fabrik_iteration, fabrik_tree
 from .linesearch import Armijo
 from .problem import IKProblem
 from .rules import SOLVERS, Rule, SingularJacobianError, as_rule, damped_step3
@@ -77,6 +79,25 @@ class CCDStep:
     def __call__(self, q: list[float], e: list[float], err: float, J: Rows | None) -> tuple[list[float], float, float]:
         p = self.problem
         q_new = ccd_sweep(p.kinematics, np.array(q), p.target, p.chain.lower, p.chain.upper, p.limits).tolist()
+        return q_new, math.dist(q_new, q), 1.0
+
+
+class FABRIKStep:
+    """One FABRIK iteration (:func:`ikteach.ik.fabrik.fabrik_iteration`): forward and backward
+    reaching on the joint positions, then each bone's DOF recovered from them."""
+
+    name = "fabrik"
+    needs_jacobian = False
+
+    def __init__(self, problem: IKProblem) -> None:
+        self.problem = problem
+        self.tree = fabrik_tree(problem.kinematics, problem.q0.tolist())  # the joints and their distances
+        self.lo: list[float] = problem.chain.lower.tolist()
+        self.hi: list[float] = problem.chain.upper.tolist()
+
+    def __call__(self, q: list[float], e: list[float], err: float, J: Rows | None) -> tuple[list[float], float, float]:
+        p = self.problem
+        q_new = fabrik_iteration(p.kinematics, self.tree, q, p.target, self.lo, self.hi, p.limits)
         return q_new, math.dist(q_new, q), 1.0
 
 
@@ -183,11 +204,15 @@ def _positive(name: str, v: object) -> float:
     return float(v)
 
 
+JACOBIAN_FREE = ("ccd", "fabrik")
+"""The methods that are a step of their own, not a Δθ rule."""
+
+
 def rule_of(method: str | Callable[..., Array]) -> Rule | None:
-    """The Δθ rule for ``method=`` (a name in ``SOLVERS``, ``"ccd"`` → ``None``, or a function)."""
+    """The Δθ rule for ``method=`` (a name in ``SOLVERS``, ``"ccd"``/``"fabrik"`` → ``None``, or a function)."""
     if isinstance(method, str):
-        if method != "ccd" and method not in SOLVERS:
-            raise ParameterError(f"unknown method {method!r}; choose one of {', '.join([*SOLVERS, 'ccd'])}")
+        if method not in JACOBIAN_FREE and method not in SOLVERS:
+            raise ParameterError(f"unknown method {method!r}; choose one of {', '.join([*SOLVERS, *JACOBIAN_FREE])}")
         return SOLVERS.get(method)
     if callable(method):
         return as_rule(method)
@@ -211,7 +236,7 @@ def make_step(problem: IKProblem, method: str | Callable[..., Array], *, step: f
               secondary: Callable[[Array], Array] | None = None, jacobian: JacobianFn | None = None,
               line_search: bool | str | None = False, search: Armijo | None = None,
               params: dict[str, object] | None = None) -> Step:
-    """The step of ``solve(method=...)``: CCD, or a Jacobian rule with its settings (checked here)."""
+    """The step of ``solve(method=...)``: CCD, FABRIK, or a Jacobian rule with its settings (checked here)."""
     rule = rule_of(method)
     step = _positive("step", step)
     kw = rule_params(lam, params or {})
@@ -219,8 +244,8 @@ def make_step(problem: IKProblem, method: str | Callable[..., Array], *, step: f
         raise ParameterError(f"line_search must be False, True or 'backtracking', got {line_search!r}")
     if rule is None:
         if line_search:
-            raise ParameterError("line_search needs a Jacobian method (Δθ along which to search), not 'ccd'")
-        return CCDStep(problem)
+            raise ParameterError(f"line_search needs a Jacobian method (Δθ along which to search), not {method!r}")
+        return FABRIKStep(problem) if method == "fabrik" else CCDStep(problem)
     return JacobianStep(problem, rule, kw, step=step, clamp_error=clamp_error, clamp_angle=clamp_angle,
                         secondary=secondary, jacobian=jacobian,
                         search=(search or Armijo()) if line_search else None)

@@ -177,7 +177,8 @@ class ChainKinematics:
     * :meth:`evaluate` / :meth:`evaluate_many` give effector points ``x`` ``(…, n_eff, 3)`` and
       ``J`` ``(…, 3·n_eff, n_dof)`` for a batch of ``q`` ``(…, n_dof)``: the same float lines, run
       on arrays with one element per pose;
-    * :meth:`frames` gives the axes ``a_k`` and pivots ``p_i`` themselves (for CCD).
+    * :meth:`frames` gives the axes ``a_k`` and pivots ``p_i`` themselves (for CCD and FABRIK;
+      :attr:`parent_step` and :attr:`effector_steps` say how the steps of ``P`` hang together).
 
     Only the bones between the root and the effectors are visited, and bones above the first
     chain DOF (whose pose cannot change) are computed once, here.
@@ -191,6 +192,8 @@ class ChainKinematics:
         self.n_dof = chain.n_dof
         self.n_eff = len(prog.eff_v)
         self.drives_of = prog.drives_of
+        self.parent_step: list[int] = [op[1] for op in prog.ops]  # per step, the parent's step (-1: none)
+        self.effector_steps: list[int] = [e[0] for e in prog.eff_v]  # per effector, its bone's step
         self._th: list[float] = theta.tolist()
         sk = chain.skeleton
         self._fixed = {s: _to9(local_rotation(sk, prog.bone[s], theta)) if prog.ops[s][6] else _I9  # [6]: rotations
