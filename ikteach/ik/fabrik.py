@@ -127,18 +127,24 @@ def _above(kin: ChainKinematics, s: int, moving: dict[int, list[tuple[int, bool]
     return s
 
 
+def _pivot_steps(kin: ChainKinematics, owner: Sequence[int], moving: dict[int, list[tuple[int, bool]]]
+                 ) -> list[int]:
+    """The steps of the DOF bones at or above the effectors' bones ``owner``, in order."""
+    pivots: set[int] = set()
+    for s in owner:
+        while s >= 0:  # the DOF bones above an effector, up to its base
+            pivots.add(s)
+            s = _above(kin, kin.parent_step[s], moving)
+    return sorted(pivots)
+
+
 def fabrik_tree(kin: ChainKinematics, q0: Sequence[float]) -> FabrikTree:
     """The nodes of the chain of ``kin`` and their constant distances, measured at the pose ``q0``."""
     frames = kin.frames(q0)
     xs, _, _, P = frames
     moving = _dof_columns(frames)
     owner = [_above(kin, s, moving) for s in kin.effector_steps]  # each effector point's parent bone
-    pivots: set[int] = set()
-    for s in owner:
-        while s >= 0:  # the DOF bones above an effector, up to its base
-            pivots.add(s)
-            s = _above(kin, kin.parent_step[s], moving)
-    steps = sorted(pivots)
+    steps = _pivot_steps(kin, owner, moving)
     node_of = {s: n for n, s in enumerate(steps)}
     effs = [l for l, s in enumerate(owner) if s >= 0]  # an effector no chain DOF moves is left out
     parent = [node_of.get(_above(kin, kin.parent_step[s], moving), -1) for s in steps]

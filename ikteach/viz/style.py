@@ -33,9 +33,10 @@ FIGURE_WIDTH = 7.2
 MIN_FONT = 10.0
 #: sizes (points): titles, axis labels, tick labels and legends
 TITLE, LABEL, TICK, LEGEND = 12.0, 11.0, MIN_FONT, MIN_FONT
-#: twelve distinct colours (Tableau 10, then black and magenta), in the order curves use them
+#: thirteen distinct colours (Tableau 10, then black, magenta and navy), in the order curves use
+#: them: one per method of :data:`ikteach.METHODS`
 PALETTE = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
-           "#bcbd22", "#17becf", "#000000", "#c000c0")
+           "#bcbd22", "#17becf", "#000000", "#c000c0", "#000080")
 
 STYLE: dict[str, Any] = {
     "figure.dpi": DPI,
