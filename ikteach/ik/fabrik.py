@@ -138,24 +138,32 @@ def _pivot_steps(kin: ChainKinematics, owner: Sequence[int], moving: dict[int, l
     return sorted(pivots)
 
 
+def _nodes(kin: ChainKinematics, moving: dict[int, list[tuple[int, bool]]]
+           ) -> tuple[list[int], list[int], list[int]]:
+    """``(steps, effectors, parent)``: the pivot nodes' steps, the effector points' indices (an
+    effector that no chain DOF moves is left out) and every node's parent node (``-1``: a base)."""
+    owner = [_above(kin, s, moving) for s in kin.effector_steps]  # each effector point's parent bone
+    steps = _pivot_steps(kin, owner, moving)
+    node_of = {s: n for n, s in enumerate(steps)}
+    effs = [l for l, s in enumerate(owner) if s >= 0]
+    parent = [node_of.get(_above(kin, kin.parent_step[s], moving), -1) for s in steps]
+    return steps, effs, parent + [node_of[owner[l]] for l in effs]
+
+
 def fabrik_tree(kin: ChainKinematics, q0: Sequence[float]) -> FabrikTree:
     """The nodes of the chain of ``kin`` and their constant distances, measured at the pose ``q0``."""
     frames = kin.frames(q0)
     xs, _, _, P = frames
     moving = _dof_columns(frames)
-    owner = [_above(kin, s, moving) for s in kin.effector_steps]  # each effector point's parent bone
-    steps = _pivot_steps(kin, owner, moving)
-    node_of = {s: n for n, s in enumerate(steps)}
-    effs = [l for l, s in enumerate(owner) if s >= 0]  # an effector no chain DOF moves is left out
-    parent = [node_of.get(_above(kin, kin.parent_step[s], moving), -1) for s in steps]
-    free = [p < 0 and any(not rot for _, rot in moving[s]) for p, s in zip(parent, steps, strict=True)]
-    parent += [node_of[owner[l]] for l in effs]
+    steps, effs, parent = _nodes(kin, moving)
+    n_eff = len(effs)
     where = [P[s] for s in steps] + [xs[l] for l in effs]
-    length = [0.0 if p < 0 else math.dist(where[n], where[p]) for n, p in enumerate(parent)]
+    length = tuple(0.0 if p < 0 else math.dist(where[n], where[p]) for n, p in enumerate(parent))
     children = tuple(tuple(c for c, p in enumerate(parent) if p == n) for n in range(len(parent)))
-    return FabrikTree(tuple(steps) + (-1,) * len(effs), (-1,) * len(steps) + tuple(effs), tuple(parent),
-                      tuple(length), children, _below(parent), tuple(free) + (False,) * len(effs),
-                      tuple(tuple(moving[s]) for s in steps) + ((),) * len(effs))
+    free = tuple(parent[n] < 0 and any(not rot for _, rot in moving[s]) for n, s in enumerate(steps))
+    return FabrikTree(tuple(steps) + (-1,) * n_eff, (-1,) * len(steps) + tuple(effs), tuple(parent), length,
+                      children, _below(parent), free + (False,) * n_eff,
+                      tuple(tuple(moving[s]) for s in steps) + ((),) * n_eff)
 
 
 def _below(parent: Sequence[int]) -> tuple[tuple[int, ...], ...]:
