@@ -82,6 +82,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..kinematics.kernel import ChainKinematics, RotAxis, TransAxis, Vec3
+from .ccd import NOISE
+from .problem import IKProblem
 
 Array = NDArray[np.float64]
 Frames = tuple[list[Vec3], list[RotAxis], list[TransAxis], list[Vec3]]
@@ -158,7 +160,7 @@ def fabrik_tree(kin: ChainKinematics, q0: Sequence[float]) -> FabrikTree:
     steps, effs, parent = _nodes(kin, moving)
     n_eff = len(effs)
     where = [P[s] for s in steps] + [xs[l] for l in effs]
-    length = tuple(0.0 if p < 0 else math.dist(where[n], where[p]) for n, p in enumerate(parent))
+    length = tuple(0.0 if p < 0 else _distance(where[n], where[p]) for n, p in enumerate(parent))
     children = tuple(tuple(c for c, p in enumerate(parent) if p == n) for n in range(len(parent)))
     free = tuple(parent[n] < 0 and any(not rot for _, rot in moving[s]) for n, s in enumerate(steps))
     return FabrikTree(tuple(steps) + (-1,) * n_eff, (-1,) * len(steps) + tuple(effs), tuple(parent), length,
@@ -177,12 +179,18 @@ def _below(parent: Sequence[int]) -> tuple[tuple[int, ...], ...]:
     return tuple(tuple(u) for u in under)
 
 
+def _norm(d0: float, d1: float, d2: float) -> float:
+    """``√(d0² + d1² + d2²)`` written out (one correctly rounded square root, the same in ik.js)."""
+    return math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+
+
 def turn_angle(a: Vec3, p: Vec3, pairs: Sequence[tuple[Vec3, Vec3]]) -> float:
     """``δ = atan2(Σ a·(r_x × r_t), Σ r_x⊥·r_t⊥)`` with ``r_x = x − p``, ``r_t = t − p`` over the
     pairs ``(x, t)``: the turn about the unit axis ``a`` through ``p`` that minimises
     ``Σ |x − t|²`` (:func:`ikteach.ik.ccd.rotation_delta` on plain floats). 0 when the sums are
-    round-off, ``hypot(num, den) ≤ 10⁻¹² Σ |r_x| |r_t|``: every pair lies on the axis (a twist
-    with nothing off its bone to turn), where ``atan2`` of noise would be an arbitrary angle."""
+    round-off, ``hypot(num, den) ≤ NOISE · Σ |r_x| |r_t|`` (CCD's :data:`~ikteach.ik.ccd.NOISE`):
+    every pair lies on the axis (a twist with nothing off its bone to turn), where ``atan2`` of
+    noise would be an arbitrary angle."""
     a0, a1, a2 = a
     num = den = size = 0.0
     for x, t in pairs:
@@ -190,8 +198,8 @@ def turn_angle(a: Vec3, p: Vec3, pairs: Sequence[tuple[Vec3, Vec3]]) -> float:
         s0, s1, s2 = t[0] - p[0], t[1] - p[1], t[2] - p[2]
         num += a0 * (r1 * s2 - r2 * s1) + a1 * (r2 * s0 - r0 * s2) + a2 * (r0 * s1 - r1 * s0)
         den += (r0 * s0 + r1 * s1 + r2 * s2) - (a0 * r0 + a1 * r1 + a2 * r2) * (a0 * s0 + a1 * s1 + a2 * s2)
-        size += math.sqrt((r0 * r0 + r1 * r1 + r2 * r2) * (s0 * s0 + s1 * s1 + s2 * s2))
-    if math.hypot(num, den) <= 1e-12 * size:
+        size += _norm(r0, r1, r2) * _norm(s0, s1, s2)
+    if math.hypot(num, den) <= NOISE * size:
         return 0.0
     return math.atan2(num, den)
 
@@ -206,7 +214,7 @@ def _toward(a: Vec3, b: Vec3, L: float, fallback: Vec3) -> Vec3:
     """The point at distance ``L`` from ``a`` towards ``b`` (along ``fallback``, a unit vector or
     zero, when ``b = a``)."""
     d0, d1, d2 = b[0] - a[0], b[1] - a[1], b[2] - a[2]
-    r = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+    r = _norm(d0, d1, d2)
     if r > 0.0:
         d0, d1, d2 = d0 / r, d1 / r, d2 / r
     else:
@@ -214,11 +222,17 @@ def _toward(a: Vec3, b: Vec3, L: float, fallback: Vec3) -> Vec3:
     return a[0] + L * d0, a[1] + L * d1, a[2] + L * d2
 
 
+def _distance(a: Vec3, b: Vec3) -> float:
+    """``|b − a|`` (by :func:`_norm`)."""
+    return _norm(b[0] - a[0], b[1] - a[1], b[2] - a[2])
+
+
 def _unit(a: Vec3, b: Vec3) -> Vec3:
     """``(b − a) / |b − a|``, or zero when ``b = a``."""
-    r = math.dist(a, b)
+    d0, d1, d2 = b[0] - a[0], b[1] - a[1], b[2] - a[2]
+    r = _norm(d0, d1, d2)
     if r > 0.0:
-        return (b[0] - a[0]) / r, (b[1] - a[1]) / r, (b[2] - a[2]) / r
+        return d0 / r, d1 / r, d2 / r
     return 0.0, 0.0, 0.0
 
 
@@ -285,3 +299,24 @@ def fabrik_iteration(kin: ChainKinematics, tree: FabrikTree, q: Sequence[float],
     p = positions(tree, frames)
     reached = backward_reach(tree, p, forward_reach(tree, p, target))
     return recover(kin, tree, q_new, frames, reached, lower, upper, limits)
+
+
+class FABRIKStep:
+    """One FABRIK iteration (:func:`fabrik_iteration`) per solve iteration: the step of
+    ``method="fabrik"`` (no Jacobian; ``step``, the clamps and the line search do not apply). The
+    tree of joints and their distances is built once, at the problem's start pose."""
+
+    name = "fabrik"
+    needs_jacobian = False
+
+    def __init__(self, problem: IKProblem) -> None:
+        self.problem = problem
+        self.tree = fabrik_tree(problem.kinematics, problem.q0.tolist())
+        self.lo: list[float] = problem.chain.lower.tolist()
+        self.hi: list[float] = problem.chain.upper.tolist()
+
+    def __call__(self, q: list[float], e: list[float], err: float, J: list[list[float]] | None
+                 ) -> tuple[list[float], float, float]:
+        p = self.problem
+        q_new = fabrik_iteration(p.kinematics, self.tree, q, p.target, self.lo, self.hi, p.limits)
+        return q_new, math.dist(q_new, q), 1.0

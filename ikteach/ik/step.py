@@ -30,7 +30,7 @@ from ..errors import ParameterError
 from ..kinematics.chain import Chain
 from ..model.skeleton import Skeleton
 from .ccd import ccd_sweep
-from .fabrik import fabrik_iteration, fabrik_tree
+from .fabrik import FABRIKStep
 from .linesearch import Armijo
 from .problem import IKProblem
 from .rules import SOLVERS, Rule, SingularJacobianError, as_rule, damped_step3
@@ -79,25 +79,6 @@ class CCDStep:
     def __call__(self, q: list[float], e: list[float], err: float, J: Rows | None) -> tuple[list[float], float, float]:
         p = self.problem
         q_new = ccd_sweep(p.kinematics, np.array(q), p.target, p.chain.lower, p.chain.upper, p.limits).tolist()
-        return q_new, math.dist(q_new, q), 1.0
-
-
-class FABRIKStep:
-    """One FABRIK iteration (:func:`ikteach.ik.fabrik.fabrik_iteration`): forward and backward
-    reaching on the joint positions, then each bone's DOF recovered from them."""
-
-    name = "fabrik"
-    needs_jacobian = False
-
-    def __init__(self, problem: IKProblem) -> None:
-        self.problem = problem
-        self.tree = fabrik_tree(problem.kinematics, problem.q0.tolist())  # the joints and their distances
-        self.lo: list[float] = problem.chain.lower.tolist()
-        self.hi: list[float] = problem.chain.upper.tolist()
-
-    def __call__(self, q: list[float], e: list[float], err: float, J: Rows | None) -> tuple[list[float], float, float]:
-        p = self.problem
-        q_new = fabrik_iteration(p.kinematics, self.tree, q, p.target, self.lo, self.hi, p.limits)
         return q_new, math.dist(q_new, q), 1.0
 
 

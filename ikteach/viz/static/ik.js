@@ -11,7 +11,8 @@
 //   ik/rules.py            transpose, pinv, lstsq, numpy_pinv, normal, dls, dls_svd, sdls, lm, lm_chan,
 //                          pinv_nullspace (Δθ = rule(J, e, params)); svd (one-sided Jacobi)
 //   ik/ccd.py              ccdSweep
-//   ik/step.py             jacobianStep, ccdStep (sizing, clamps, limits, line search)
+//   ik/fabrik.py           turnAngle, fabrikTree, forwardReach, backwardReach, fabrikRecover, fabrikIteration
+//   ik/step.py             jacobianStep, ccdStep, fabrikStep (sizing, clamps, limits, line search)
 //   ik/stopping.py         StopRule: atStart, afterStep, stuck
 //   ik/trace.py            Trace
 //   ik/problem.py, solve.py  problem, iterate, solve
@@ -667,8 +668,11 @@ export const RULES = {
   pinv_nullspace: { fn: pinv_nullspace },
 };
 
-/** Whether ik.js can run `method` (a Jacobian rule of RULES, or "ccd"). */
-export const supports = (method) => method === "ccd" || Object.prototype.hasOwnProperty.call(RULES, method);
+/** The methods that are a step of their own, not a Δθ rule (step.py, JACOBIAN_FREE). */
+const JACOBIAN_FREE = ["ccd", "fabrik"];
+
+/** Whether ik.js can run `method` (a Jacobian rule of RULES, "ccd" or "fabrik"). */
+export const supports = (method) => JACOBIAN_FREE.includes(method) || Object.prototype.hasOwnProperty.call(RULES, method);
 
 // ---- ik/ccd.py -----------------------------------------------------------------------------------------
 
@@ -718,6 +722,140 @@ function ccdSweep(P, q0) {
   return q;
 }
 
+// ---- ik/fabrik.py --------------------------------------------------------------------------------------
+
+// FABRIK (Aristidou & Lasenby 2011), fabrik.py line by line: nodes are the pivots of the bones with a
+// chain DOF (parents first) and then the effector points; a node's parent is the pivot of the nearest
+// DOF bone above it; L_n = |p_n − p_parent| is measured once at the start pose. One iteration: forward
+// reaching (effectors onto their targets, each pivot at the mean over its children of
+// p'_c + L_c (p_n − p'_c)/|p_n − p'_c|), backward reaching (a base back where it is, a translating root
+// base stays at p'_n; every other node at L_n from its parent's new place towards p'_n), then each DOF,
+// bone after bone from the root (translations first, then rotations in matrix order), set so that the
+// nodes below the bone come closest to their reached places (clipped into its limits with `limits`).
+
+const norm3 = (d0, d1, d2) => Math.sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+const distance3 = (a, b) => norm3(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+
+/** δ = atan2(Σ a·(r_x × r_t), Σ r_x⊥·r_t⊥), r_x = x − p, r_t = t − p: the turn about the unit axis a
+ * through p that minimises Σ |x − t|²; 0 when both sums are rounding noise (fabrik.py, turn_angle). */
+export function turnAngle(a, p, pairs) {
+  const [a0, a1, a2] = a;
+  let num = 0, den = 0, size = 0;
+  for (const [x, t] of pairs) {
+    const r0 = x[0] - p[0], r1 = x[1] - p[1], r2 = x[2] - p[2];
+    const s0 = t[0] - p[0], s1 = t[1] - p[1], s2 = t[2] - p[2];
+    num += a0 * (r1 * s2 - r2 * s1) + a1 * (r2 * s0 - r0 * s2) + a2 * (r0 * s1 - r1 * s0);
+    den += (r0 * s0 + r1 * s1 + r2 * s2) - (a0 * r0 + a1 * r1 + a2 * r2) * (a0 * s0 + a1 * s1 + a2 * s2);
+    size += norm3(r0, r1, r2) * norm3(s0, s1, s2);
+  }
+  if (Math.hypot(num, den) <= CCD_NOISE * size) return 0;
+  return Math.atan2(num, den);
+}
+
+/** The joints FABRIK moves (fabrik.py, fabrik_tree): per node its bone (−1: an effector point), its
+ * effector (−1: a pivot), parent node (−1: a base), length L_n, children, the nodes below it, whether a
+ * base may move, and its bone's chain columns [column, is a rotation] in the order they are recovered. */
+function fabrikTree(P) {
+  const { prep, prog } = P;
+  const fr = P.frames(P.q0);
+  const moving = new Map();
+  const add = (b, entry) => { if (!moving.has(b)) moving.set(b, []); moving.get(b).push(entry); };
+  for (const [c, b] of fr.taxes) add(b, [c, false]);
+  for (const [c, b] of fr.axes) add(b, [c, true]);
+  const above = (b) => { while (b >= 0 && !moving.has(b)) b = prep.parent[b]; return b; };
+  const owner = prog.effectors.map((e) => above(e));            // each effector point's parent bone
+  const pivots = new Set();
+  for (let b of owner) while (b >= 0) { pivots.add(b); b = above(prep.parent[b]); }
+  const bones = [...pivots].sort((x, y) => x - y);
+  const nodeOf = new Map(bones.map((b, n) => [b, n]));
+  const effs = owner.map((b, l) => [b, l]).filter(([b]) => b >= 0).map(([, l]) => l);
+  const parent = bones.map((b) => { const u = above(prep.parent[b]); return u >= 0 ? nodeOf.get(u) : -1; });
+  const free = bones.map((b, n) => parent[n] < 0 && moving.get(b).some(([, rot]) => !rot));
+  for (const l of effs) parent.push(nodeOf.get(owner[l]));
+  const where = [...bones.map((b) => fr.P.get(b)), ...effs.map((l) => fr.xs[l])];
+  const length = parent.map((p, n) => (p < 0 ? 0 : distance3(where[p], where[n])));
+  const children = parent.map((_, n) => parent.map((p, c) => [p, c]).filter(([p]) => p === n).map(([, c]) => c));
+  const below = parent.map(() => []);
+  for (let k = 0; k < parent.length; k++) for (let n = parent[k]; n >= 0; n = parent[n]) below[n].push(k);
+  return {
+    bone: [...bones, ...effs.map(() => -1)], effector: [...bones.map(() => -1), ...effs], parent, length,
+    children, below, free: [...free, ...effs.map(() => false)], dofs: [...bones.map((b) => moving.get(b)), ...effs.map(() => [])],
+  };
+}
+
+const fabrikPositions = (tree, fr) => tree.bone.map((b, n) => (b >= 0 ? fr.P.get(b) : fr.xs[tree.effector[n]]));
+
+/** The point at distance L from a towards b (along `fallback` when b = a). */
+function toward(a, b, L, fallback) {
+  let d0 = b[0] - a[0], d1 = b[1] - a[1], d2 = b[2] - a[2];
+  const r = norm3(d0, d1, d2);
+  if (r > 0) { d0 /= r; d1 /= r; d2 /= r; } else [d0, d1, d2] = fallback;
+  return [a[0] + L * d0, a[1] + L * d1, a[2] + L * d2];
+}
+
+/** (b − a) / |b − a|, or zero when b = a. */
+function unit3(a, b) {
+  const d0 = b[0] - a[0], d1 = b[1] - a[1], d2 = b[2] - a[2];
+  const r = norm3(d0, d1, d2);
+  return r > 0 ? [d0 / r, d1 / r, d2 / r] : [0, 0, 0];
+}
+
+/** Forward reaching, nodes last to first (fabrik.py, forward_reach). */
+function forwardReach(tree, p, target) {
+  const out = p.slice();
+  for (let n = tree.parent.length - 1; n >= 0; n--) {
+    if (tree.effector[n] >= 0) { out[n] = target[tree.effector[n]].slice(); continue; }
+    let sx = 0, sy = 0, sz = 0;
+    for (const c of tree.children[n]) {
+      const x = toward(out[c], p[n], tree.length[c], unit3(p[c], p[n]));
+      sx += x[0]; sy += x[1]; sz += x[2];
+    }
+    const k = tree.children[n].length;
+    out[n] = [sx / k, sy / k, sz / k];
+  }
+  return out;
+}
+
+/** Backward reaching, nodes first to last (fabrik.py, backward_reach). */
+function backwardReach(tree, p, fwd) {
+  const out = p.slice();
+  tree.parent.forEach((par, n) => {
+    if (par < 0) out[n] = tree.free[n] ? fwd[n] : p[n];
+    else out[n] = toward(out[par], fwd[n], tree.length[n], unit3(p[par], p[n]));
+  });
+  return out;
+}
+
+/** Rotation recovery (fabrik.py, recover): each DOF set to bring the nodes below its bone (its own
+ * pivot, for a translation) closest to their reached places. */
+function fabrikRecover(P, tree, q, fr, reached) {
+  let stale = false;   // whether q changed since `fr` was computed
+  tree.dofs.forEach((cols, n) => {
+    for (const [c, rot] of cols) {
+      if (stale) fr = P.frames(q);
+      const now = fabrikPositions(tree, fr);
+      if (rot) {
+        const a = fr.axes.find((ax) => ax[0] === c)[2];
+        q[c] += turnAngle(a, fr.P.get(tree.bone[n]), tree.below[n].map((k) => [now[k], reached[k]]));
+      } else {
+        const a = fr.taxes.find((ax) => ax[0] === c)[2], x = now[n], t = reached[n];
+        q[c] += (t[0] - x[0]) * a[0] + (t[1] - x[1]) * a[1] + (t[2] - x[2]) * a[2];
+      }
+      if (P.limits) q[c] = Math.min(Math.max(q[c], P.lo[c]), P.hi[c]);
+      stale = true;
+    }
+  });
+  return q;
+}
+
+/** One FABRIK iteration from q (fabrik.py, fabrik_iteration): forward, backward, recovery. */
+function fabrikIteration(P, tree, q0) {
+  const q = q0.slice();
+  const fr = P.frames(q);
+  const p = fabrikPositions(tree, fr);
+  return fabrikRecover(P, tree, q, fr, backwardReach(tree, p, forwardReach(tree, p, P.target)));
+}
+
 // ---- ik/linesearch.py ------------------------------------------------------------------------------
 
 /** Backtracking (Armijo) line search (Nocedal & Wright 2006, Alg. 3.1): the first of s0, shrink·s0, …
@@ -745,6 +883,12 @@ const dist = (a, b) => Math.hypot(...a.map((v, i) => v - b[i]));
 /** One CCD sweep per iteration: (q_new, |q_new − q|, 1). */
 function ccdStep(P) {
   return { name: "ccd", needsJacobian: false, step(q) { const qn = ccdSweep(P, q); return [qn, dist(qn, q), 1]; } };
+}
+
+/** One FABRIK iteration per iteration (fabrik.py, FABRIKStep; the tree is built once): (q_new, |q_new − q|, 1). */
+function fabrikStep(P) {
+  const tree = fabrikTree(P);
+  return { name: "fabrik", needsJacobian: false, step(q) { const qn = fabrikIteration(P, tree, q); return [qn, dist(qn, q), 1]; } };
 }
 
 /** θ ← clip(θ + s Δθ) with Δθ = rule(J, e, params) (step.py, JacobianStep):
@@ -931,7 +1075,7 @@ export function checkOptions(options = {}) {
     limits: false, record_poses: false, stall_tol: 1e-12, patience: 20, window: 10, progress_tol: 1e-4,
     line_search: false, armijo: 1e-4, shrink: 0.5, min_step: 1e-8, ...options };
   if (typeof o.method !== "string" || !supports(o.method)) {
-    fail("parameter", `unknown method ${fmt(o.method)}; choose one of ${[...Object.keys(RULES), "ccd"].join(", ")}`);
+    fail("parameter", `unknown method ${fmt(o.method)}; choose one of ${[...Object.keys(RULES), ...JACOBIAN_FREE].join(", ")}`);
   }
   positive("step", o.step);
   const params = {};
@@ -944,7 +1088,9 @@ export function checkOptions(options = {}) {
   if (![false, null, true, "backtracking"].includes(o.line_search)) {
     fail("parameter", `line_search must be False, True or 'backtracking', got ${fmt(o.line_search)}`);
   }
-  if (o.line_search && o.method === "ccd") fail("parameter", "line_search needs a Jacobian method (Δθ along which to search), not 'ccd'");
+  if (o.line_search && JACOBIAN_FREE.includes(o.method)) {
+    fail("parameter", `line_search needs a Jacobian method (Δθ along which to search), not '${o.method}'`);
+  }
   if (!(0 < o.shrink && o.shrink < 1 && 0 < o.armijo && o.armijo < 1 && o.min_step > 0)) {
     fail("parameter", `need 0 < shrink < 1, 0 < armijo < 1, min_step > 0; got ${o.shrink}, ${o.armijo}, ${o.min_step}`);
   }
@@ -1044,7 +1190,7 @@ function iterate(P, mover, stop, record) {
 export function solve(model, target, options = {}) {
   const o = checkOptions(options);
   const P = problem(model, target, o);
-  const mover = o.method === "ccd" ? ccdStep(P) : jacobianStep(P, o.method, o);
+  const mover = o.method === "ccd" ? ccdStep(P) : o.method === "fabrik" ? fabrikStep(P) : jacobianStep(P, o.method, o);
   const { reason, message, it, trace } = iterate(P, mover, o.stop, o.record_poses);
   const theta = P.full(trace.bestQ);   // the start pose with the chain DOF of the best pose found
   return {
