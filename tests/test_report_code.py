@@ -127,7 +127,7 @@ def test_the_reports_code_and_the_issues_reconstruction(hw: ikteach.CourseSetup)
     """The listing (local axes, float32) converges slowly at step 0.5; world-matrix axes + the
     bone's own lever arm + V Σ⁺ U (the reconstruction issue 18 measured) in 27 iterations."""
     as_written = report_loop(hw.sk, hw.pose.theta, hw.target, hw.chain, 0.5)
-    assert as_written.converged and 380 <= as_written.iterations <= 450
+    assert as_written.converged and 20 * 13 < as_written.iterations < 10000
     assert as_written.errors.dtype == np.float64 and as_written.error < 1e-3
     rec = report_loop(hw.sk, hw.pose.theta, hw.target, hw.chain, 0.5,
                       F64.but(axes="world", lever="bone", transpose=False))
@@ -158,3 +158,16 @@ def test_bad_readings_raise() -> None:
         report_runs(c.sk, c.pose.theta, c.target, c.chain, [(0.5, ReportCode()), (0.5, F64.but(axes="euler"))])
     with pytest.raises(ikteach.IKTeachError):
         report_runs(c.sk, c.pose.theta, c.target, c.chain, [])
+
+
+def test_the_reports_count_is_a_sample_of_round_off(hw: ikteach.CourseSetup) -> None:
+    """Starts 1e-9 rad apart: the report's axes give counts far apart, the correct axes 13 each."""
+    th = np.tile(hw.pose.theta, (3, 1))
+    th[1:, hw.chain.dof] += 1e-9 * np.random.default_rng(1).normal(size=(2, hw.chain.n_dof))
+    rep = report_runs(hw.sk, th, hw.target, hw.chain, [(0.5, F64)] * 3)
+    ok = report_runs(hw.sk, th, hw.target, hw.chain, [(0.5, F64.but(axes="euler"))] * 3)
+    counts = [r.iterations for r in rep]
+    assert all(r.converged for r in rep) and max(counts) > 1.1 * min(counts), counts
+    assert [r.iterations for r in ok] == [13, 13, 13]
+    with pytest.raises(ReportCodeError, match="rows"):
+        report_runs(hw.sk, th, hw.target, hw.chain, [(0.5, F64)] * 2)

@@ -129,10 +129,12 @@ class _Batch:
         else:
             A = _euler_axes(G, ang)
         r = e[:, None] - S if code.lever == "end" else E - S
-        A = A / np.linalg.norm(A, axis=-2, keepdims=True)           # .col(k).normalized()
-        J = np.cross(A, r[..., None], axis=-2) * self.has[None, :, None, :]
+        A = A * (self.has / np.linalg.norm(A, axis=-2))[:, :, None, :]  # .normalized(), dof mask
+        a0, a1, a2 = A[:, :, 0], A[:, :, 1], A[:, :, 2]              # (B, bones, k)
+        r0, r1, r2 = r[:, :, 0, None], r[:, :, 1, None], r[:, :, 2, None]
+        J = np.stack([a1 * r2 - a2 * r1, a2 * r0 - a0 * r2, a0 * r1 - a1 * r0], axis=1)  # a × r
         B, nb = theta.shape[0], len(self.bones)
-        return e, J.transpose(0, 2, 1, 3).reshape(B, 3, 3 * nb)      # column 3j + k
+        return e, J.reshape(B, 3, 3 * nb)                            # column 3j + k
 
 
 def _euler_axes(G: Array, ang: Array) -> Array:
@@ -158,49 +160,59 @@ def report_runs(sk: Skeleton, theta0: Array, target: Array, chain: Chain,
     """The framework's loop for each ``(step, code)`` in ``runs``, side by side (see the module
     docstring); the codes share ``axes`` and ``lever`` and may differ in the rest.
 
-    Each run holds the chain's angles in its ``code.dtype`` (in degrees when ``code.degrees``,
+    ``theta0``: one start pose for all, or one per run (rows that differ in the chain's DOF only:
+    the frames above the chain come from the first). Each run holds the chain's angles in its
+    ``code.dtype`` (in degrees when ``code.degrees``,
     converted to radians for FK only); the other angles keep ``theta0``'s values. Each stops on
     its own (``|t − x| < eps``, in its precision) or after ``max_iter`` updates."""
     _check_runs(runs)
     step = np.array([s for s, _ in runs], dtype=float)
     codes = [c for _, c in runs]
-    batch = _Batch(sk, chain, np.asarray(theta0, dtype=float), codes[0])
+    th0 = np.asarray(theta0, dtype=float)
+    if th0.ndim == 2 and th0.shape[0] != len(runs):
+        raise ReportCodeError(f"theta0 has {th0.shape[0]} rows for {len(runs)} runs")
+    batch = _Batch(sk, chain, th0 if th0.ndim == 1 else th0[0], codes[0])
     _, col = report_columns(sk, chain)
     groups: dict[tuple[Any, ...], list[int]] = {}
     for b, c in enumerate(codes):
         groups.setdefault((c.dtype, c.transpose, c.signs, c.tol), []).append(b)
     deg = np.array([c.degrees for c in codes])
-    theta = np.tile(np.asarray(theta0, dtype=float), (len(runs), 1))
+    theta = np.tile(th0, (len(runs), 1)) if th0.ndim == 1 else th0.copy()
     state = theta[:, chain.dof].copy()                 # posture.eulerAngle, as the run's dtype holds it
     state[deg] = np.degrees(state[deg])
     for b, c in enumerate(codes):
         state[b] = state[b].astype(c.dtype)
     tgt = np.asarray(target, dtype=float)
-    errors: list[list[float]] = [[] for _ in runs]
-    live = np.ones(len(runs), dtype=bool)
+    errors = np.full((max_iter + 1, len(runs)), np.nan)
+    last = np.full(len(runs), max_iter)
+    live = np.arange(len(runs))
+    rows_of = [np.asarray(rows) for rows in groups.values()]
     for it in range(max_iter + 1):
-        theta[:, chain.dof] = np.where(deg[:, None], np.radians(state), state)
-        x, J = batch(theta)                              # forwardKinematics; jacobian.col(...)
-        for (dt, *_), rows in groups.items():
-            rows_live = [b for b in rows if live[b]]
-            if not rows_live:
+        theta[np.ix_(live, chain.dof)] = np.where(deg[live, None], np.radians(state[live]), state[live])
+        x, J = batch(theta[live])                        # forwardKinematics; jacobian.col(...)
+        pos = {int(b): n for n, b in enumerate(live)}
+        go_all = []
+        for (dt, *_), rows in zip(groups, rows_of, strict=True):
+            rl = np.array([b for b in rows if b in pos], dtype=np.intp)
+            if not len(rl):
                 continue
-            V = (tgt - x[rows_live]).astype(dt)          # target - end->endPosition
+            at = [pos[int(b)] for b in rl]
+            V = (tgt - x[at]).astype(dt)                 # target - end->endPosition
             err = np.linalg.norm(V, axis=-1)
-            for b, eb in zip(rows_live, err, strict=True):
-                errors[b].append(float(eb))
-            go = [b for b, eb in zip(rows_live, err, strict=True) if eb >= eps and it < max_iter]
-            live[[b for b in rows_live if b not in go]] = False
-            if not go:
+            errors[it, rl] = err
+            go = (err >= eps) & (it < max_iter)
+            last[rl[~go]] = it
+            if not go.any():
                 continue
-            Vg = V[[rows_live.index(b) for b in go]]
-            dtheta = (report_svd_inverse(J[go].astype(dt), codes[go[0]]) @ Vg[..., None])[..., 0]
-            st = state[go].astype(dt) + step[go, None].astype(dt) * dtheta[:, col]   # eulerAngle +=
-            state[go] = st.astype(dt)
-        if not live.any():
+            dtheta = (report_svd_inverse(J[at][go].astype(dt), codes[int(rl[0])]) @ V[go][..., None])[..., 0]
+            g = rl[go]
+            state[g] = (state[g].astype(dt) + step[g, None].astype(dt) * dtheta[:, col]).astype(dt)
+            go_all += g.tolist()
+        live = np.array(sorted(go_all), dtype=np.intp)
+        if not len(live):
             break
-    return [ReportRun(c, float(step[b]), np.asarray(errors[b]), theta[b].copy(), errors[b][-1] < eps)
-            for b, c in enumerate(codes)]
+    return [ReportRun(c, float(step[b]), errors[: last[b] + 1, b].copy(), theta[b].copy(),
+                      bool(errors[last[b], b] < eps)) for b, c in enumerate(codes)]
 
 
 def report_loop(sk: Skeleton, theta0: Array, target: Array, chain: Chain, step: float,
