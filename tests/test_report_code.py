@@ -8,8 +8,15 @@ import numpy as np
 import pytest
 
 import ikteach
-from ikteach.course.report import (ReportCode, ReportCodeError, report_columns, report_jacobian,
-                                   report_svd_inverse, sign_choices, svd_convention)
+from ikteach.course.report import (
+    ReportCode,
+    ReportCodeError,
+    report_columns,
+    report_jacobian,
+    report_svd_inverse,
+    sign_choices,
+    svd_convention,
+)
 from ikteach.course.report_loop import _Batch, report_loop, report_runs
 
 F64 = ReportCode(dtype=np.float64)
@@ -98,7 +105,7 @@ def test_without_the_transpose_the_sign_choice_matters(hw: ikteach.CourseSetup) 
     J = ikteach.jacobian(hw.sk, hw.pose, hw.chain)
     P = {sg: report_svd_inverse(J, F64.but(transpose=False, signs=sg)) for sg in sign_choices()}
     for sg in sign_choices():
-        flipped = tuple(-s for s in sg)
+        flipped = (-sg[0], -sg[1], -sg[2])
         np.testing.assert_allclose(P[sg], P[flipped], atol=1e-12)      # all three flipped: the same
     distinct = {np.round(P[sg], 9).tobytes() for sg in sign_choices()}
     assert len(distinct) == 4
@@ -150,7 +157,7 @@ def test_bad_readings_raise() -> None:
     with pytest.raises(ReportCodeError, match="lever"):
         ReportCode(lever="pivot")
     with pytest.raises(ReportCodeError, match="signs"):
-        ReportCode(signs=(1, 2, 1))  # type: ignore[arg-type]
+        ReportCode(signs=(1, 2, 1))
     c = ikteach.homework_setup()
     with pytest.raises(ReportCodeError, match="step"):
         report_loop(c.sk, c.pose.theta, c.target, c.chain, 0.0)

@@ -41,7 +41,7 @@ from ..kinematics.chain import Chain
 from ..kinematics.fk import forward_kinematics
 from ..model.skeleton import Skeleton
 
-__all__ = ["ReportCode", "ReportCodeError", "report_columns", "report_jacobian", "report_svd_inverse",
+__all__ = ["AS_WRITTEN", "ReportCode", "ReportCodeError", "report_columns", "report_jacobian", "report_svd_inverse",
            "sign_choices", "svd_convention"]
 
 Array = NDArray[Any]
@@ -88,6 +88,10 @@ class ReportCode:
     def but(self, **changes: Any) -> ReportCode:
         """This reading with some choices changed (``ReportCode().but(transpose=False)``)."""
         return replace(self, **changes)
+
+
+#: the listing as printed: local axes, ``e − p_j``, ``V Σ⁺ Uᵀ``, float32, radians, NumPy's signs
+AS_WRITTEN = ReportCode()
 
 
 def report_columns(sk: Skeleton, chain: Chain) -> tuple[list[str], NDArray[np.intp]]:
@@ -196,7 +200,7 @@ class _Frames:
         return out
 
 
-def report_jacobian(sk: Skeleton, theta: Array, chain: Chain, code: ReportCode = ReportCode(),
+def report_jacobian(sk: Skeleton, theta: Array, chain: Chain, code: ReportCode = AS_WRITTEN,
                     frames: dict[int, tuple[Array, Array, Array]] | None = None) -> Array:
     """The report's ``3 × 3·bones`` Jacobian in ``code.dtype``: column ``3j + k`` is
     ``a_k × r_j`` for the DOF bone ``j`` has (``a_k`` per ``code.axes``, normalised; ``r_j`` per
@@ -219,7 +223,7 @@ def report_jacobian(sk: Skeleton, theta: Array, chain: Chain, code: ReportCode =
     return J.astype(code.dtype)
 
 
-def report_svd_inverse(J: Array, code: ReportCode = ReportCode()) -> Array:
+def report_svd_inverse(J: Array, code: ReportCode = AS_WRITTEN) -> Array:
     """``V Σ⁺ Uᵀ`` (or ``V Σ⁺ U`` when ``code.transpose`` is false) of ``J`` (``m × n``,
     ``m ≤ n``), in ``J``'s precision: ``1/σ_i`` for ``σ_i > code.tol``, else 0; ``u_i, v_i``
     as NumPy returns them (``code.signs is None``) or with the signs ``code.signs`` relative to

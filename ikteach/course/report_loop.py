@@ -25,7 +25,7 @@ from ..kinematics.chain import Chain
 from ..kinematics.fk import forward_kinematics
 from ..model.rotation import axis_rotation
 from ..model.skeleton import Skeleton
-from .report import ReportCode, ReportCodeError, report_columns, report_svd_inverse
+from .report import AS_WRITTEN, ReportCode, ReportCodeError, report_columns, report_svd_inverse
 
 __all__ = ["ReportRun", "report_loop", "report_runs"]
 
@@ -154,6 +154,61 @@ def _check_runs(runs: Sequence[tuple[float, ReportCode]]) -> None:
             raise ReportCodeError("the runs of one report_runs call share axes and lever (one Jacobian)")
 
 
+class _Runs:
+    """The state of side-by-side runs: ``posture.eulerAngle`` of each (in its dtype and unit)."""
+
+    def __init__(self, chain: Chain, th0: Array, runs: Sequence[tuple[float, ReportCode]], max_iter: int) -> None:
+        self.dof = chain.dof
+        self.step = np.array([s for s, _ in runs], dtype=float)
+        self.codes = [c for _, c in runs]
+        groups: dict[tuple[Any, ...], list[int]] = {}
+        for b, c in enumerate(self.codes):
+            groups.setdefault((c.dtype, c.transpose, c.signs, c.tol), []).append(b)
+        self.groups = [np.asarray(rows) for rows in groups.values()]
+        self.deg = np.array([c.degrees for c in self.codes])
+        self.theta = np.tile(th0, (len(runs), 1)) if th0.ndim == 1 else th0.copy()
+        state = self.theta[:, chain.dof].copy()
+        state[self.deg] = np.degrees(state[self.deg])
+        self.state = np.stack([state[b].astype(c.dtype) for b, c in enumerate(self.codes)]).astype(float)
+        self.errors = np.full((max_iter + 1, len(runs)), np.nan)
+        self.last = np.full(len(runs), max_iter)
+
+    def pose(self, live: Array) -> Array:
+        """The live runs' poses in radians (FK's input)."""
+        st = self.state[live]
+        self.theta[np.ix_(live, self.dof)] = np.where(self.deg[live, None], np.radians(st), st)
+        return np.asarray(self.theta[live])
+
+    def update(self, it: int, live: Array, x: Array, J: Array, tgt: Array, col: Array, eps: float,
+               final: bool) -> list[int]:
+        """Measure every live run, stop those within ``eps``, update the others; the runs that go on."""
+        pos = {int(b): n for n, b in enumerate(live)}
+        going: list[int] = []
+        for rows in self.groups:
+            rl = np.array([b for b in rows if int(b) in pos], dtype=np.intp)
+            if not len(rl):
+                continue
+            code = self.codes[int(rl[0])]
+            at = [pos[int(b)] for b in rl]
+            V = (tgt - x[at]).astype(code.dtype)         # target - end->endPosition
+            err = np.linalg.norm(V, axis=-1)
+            self.errors[it, rl] = err
+            go = (err >= eps) & (not final)              # if (... .norm() < epsilon) break;
+            self.last[rl[~go]] = it
+            if go.any():
+                dt = code.dtype
+                dtheta = (report_svd_inverse(J[at][go].astype(dt), code) @ V[go][..., None])[..., 0]
+                g = rl[go]                               # eulerAngle += step * dTheta
+                self.state[g] = (self.state[g].astype(dt) + self.step[g, None].astype(dt) * dtheta[:, col]
+                                 ).astype(dt)
+                going += g.tolist()
+        return sorted(going)
+
+    def results(self, eps: float) -> list[ReportRun]:
+        return [ReportRun(c, float(self.step[b]), self.errors[: self.last[b] + 1, b].copy(), self.theta[b].copy(),
+                          bool(self.errors[self.last[b], b] < eps)) for b, c in enumerate(self.codes)]
+
+
 def report_runs(sk: Skeleton, theta0: Array, target: Array, chain: Chain,
                 runs: Sequence[tuple[float, ReportCode]], *, eps: float = 1e-3, max_iter: int = 10000
                 ) -> list[ReportRun]:
@@ -162,60 +217,27 @@ def report_runs(sk: Skeleton, theta0: Array, target: Array, chain: Chain,
 
     ``theta0``: one start pose for all, or one per run (rows that differ in the chain's DOF only:
     the frames above the chain come from the first). Each run holds the chain's angles in its
-    ``code.dtype`` (in degrees when ``code.degrees``,
-    converted to radians for FK only); the other angles keep ``theta0``'s values. Each stops on
-    its own (``|t − x| < eps``, in its precision) or after ``max_iter`` updates."""
+    ``code.dtype`` (in degrees when ``code.degrees``, converted to radians for FK only); the other
+    angles keep ``theta0``'s values. Each stops on its own (``|t − x| < eps``, in its precision)
+    or after ``max_iter`` updates."""
     _check_runs(runs)
-    step = np.array([s for s, _ in runs], dtype=float)
-    codes = [c for _, c in runs]
     th0 = np.asarray(theta0, dtype=float)
     if th0.ndim == 2 and th0.shape[0] != len(runs):
         raise ReportCodeError(f"theta0 has {th0.shape[0]} rows for {len(runs)} runs")
-    batch = _Batch(sk, chain, th0 if th0.ndim == 1 else th0[0], codes[0])
+    batch = _Batch(sk, chain, th0 if th0.ndim == 1 else th0[0], runs[0][1])
     _, col = report_columns(sk, chain)
-    groups: dict[tuple[Any, ...], list[int]] = {}
-    for b, c in enumerate(codes):
-        groups.setdefault((c.dtype, c.transpose, c.signs, c.tol), []).append(b)
-    deg = np.array([c.degrees for c in codes])
-    theta = np.tile(th0, (len(runs), 1)) if th0.ndim == 1 else th0.copy()
-    state = theta[:, chain.dof].copy()                 # posture.eulerAngle, as the run's dtype holds it
-    state[deg] = np.degrees(state[deg])
-    for b, c in enumerate(codes):
-        state[b] = state[b].astype(c.dtype)
+    state = _Runs(chain, th0, runs, max_iter)
     tgt = np.asarray(target, dtype=float)
-    errors = np.full((max_iter + 1, len(runs)), np.nan)
-    last = np.full(len(runs), max_iter)
     live = np.arange(len(runs))
-    rows_of = [np.asarray(rows) for rows in groups.values()]
     for it in range(max_iter + 1):
-        theta[np.ix_(live, chain.dof)] = np.where(deg[live, None], np.radians(state[live]), state[live])
-        x, J = batch(theta[live])                        # forwardKinematics; jacobian.col(...)
-        pos = {int(b): n for n, b in enumerate(live)}
-        go_all = []
-        for (dt, *_), rows in zip(groups, rows_of, strict=True):
-            rl = np.array([b for b in rows if b in pos], dtype=np.intp)
-            if not len(rl):
-                continue
-            at = [pos[int(b)] for b in rl]
-            V = (tgt - x[at]).astype(dt)                 # target - end->endPosition
-            err = np.linalg.norm(V, axis=-1)
-            errors[it, rl] = err
-            go = (err >= eps) & (it < max_iter)
-            last[rl[~go]] = it
-            if not go.any():
-                continue
-            dtheta = (report_svd_inverse(J[at][go].astype(dt), codes[int(rl[0])]) @ V[go][..., None])[..., 0]
-            g = rl[go]
-            state[g] = (state[g].astype(dt) + step[g, None].astype(dt) * dtheta[:, col]).astype(dt)
-            go_all += g.tolist()
-        live = np.array(sorted(go_all), dtype=np.intp)
+        x, J = batch(state.pose(live))                   # forwardKinematics; jacobian.col(...)
+        live = np.array(state.update(it, live, x, J, tgt, col, eps, it == max_iter), dtype=np.intp)
         if not len(live):
             break
-    return [ReportRun(c, float(step[b]), errors[: last[b] + 1, b].copy(), theta[b].copy(),
-                      bool(errors[last[b], b] < eps)) for b, c in enumerate(codes)]
+    return state.results(eps)
 
 
 def report_loop(sk: Skeleton, theta0: Array, target: Array, chain: Chain, step: float,
-                code: ReportCode = ReportCode(), *, eps: float = 1e-3, max_iter: int = 10000) -> ReportRun:
+                code: ReportCode = AS_WRITTEN, *, eps: float = 1e-3, max_iter: int = 10000) -> ReportRun:
     """One run of the framework's loop (:func:`report_runs` with one run)."""
     return report_runs(sk, theta0, target, chain, [(step, code)], eps=eps, max_iter=max_iter)[0]
