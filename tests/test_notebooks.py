@@ -153,9 +153,9 @@ def test_capstone_with_the_reference_solutions(tmp_path: Path, monkeypatch: pyte
     assert not _errors(nb), _errors(nb)
     text = "\n".join(o.get("text", "") for c in nb.cells if c.cell_type == "code" for o in c.outputs)
     assert text.count("✔ passed") == 3, text
-    table = next(o.data["text/markdown"] for c in nb.cells if c.cell_type == "code" for o in c.outputs
-                 if "text/markdown" in o.get("data", {}))
-    row = next(r for r in table.splitlines() if r.startswith("| step 0.5 "))
+    tables = [o.data["text/markdown"] for c in nb.cells if c.cell_type == "code" for o in c.outputs
+              if "text/markdown" in o.get("data", {})]
+    row = next(r for t in tables for r in t.splitlines() if r.startswith("| step 0.5 "))  # the last table
     _, _, report, yours, library, _ = (x.strip() for x in re.split(r"(?<!\\)\|", row))
     assert yours.split(", ")[1:] == library.split(", ")[1:], row   # same iterations and |e|
     diffs = [float(d) for d in re.findall(r"largest difference to the library: (\S+)", text)]
