@@ -35,6 +35,8 @@ def _open(page: Any, url: str) -> None:
     """Load a page, let MathJax typeset and the widget manager render, then settle."""
     response = page.goto(url, wait_until="networkidle")
     assert response is not None and response.ok, f"{url}: HTTP {response.status if response else '?'}"
+    # a 2 MB page (animation frames) can still be parsing when the network is idle
+    page.wait_for_function("() => document.readyState === 'complete'", timeout=60_000)
     page.evaluate("""async () => {
         if (window.MathJax && MathJax.startup && MathJax.startup.promise) { await MathJax.startup.promise; }
     }""")
@@ -432,3 +434,71 @@ def test_screenshots_of_the_course_pages(docs_site: str, page_at: Callable[[int]
     _open(page, f"{docs_site}conventions.html")
     page.locator("div.math").nth(4).scroll_into_view_if_needed()
     shoot(page, f"docs-conventions-pinv-{width}", full_page=False)
+
+
+#: the notebooks' longest code line (tests/test_notebooks.py holds the notebooks to it)
+CODE_CHARS = 79
+
+_CODE_CELLS = """() => [...document.querySelectorAll('div.cell_input pre')].map(pre => {
+    const text = pre.textContent;
+    const scrolls = pre.scrollWidth > pre.clientWidth + 1;
+    const probe = document.createElement('span');
+    probe.textContent = '0'.repeat(100);
+    pre.appendChild(probe);
+    const ch = probe.getBoundingClientRect().width / 100;
+    probe.remove();
+    const st = getComputedStyle(pre);
+    const inner = pre.clientWidth - parseFloat(st.paddingLeft) - parseFloat(st.paddingRight);
+    return {fits: Math.floor(inner / ch + 1e-6), scrolls, text: text.slice(0, 40),
+            longest: Math.max(...text.split('\\n').map(line => line.length))};
+})"""
+
+
+def test_code_cells_show_79_characters_at_1280_px(docs_site: str, page_at: Callable[[int], Any]) -> None:
+    """On a projector (1280 px) every code cell has room for 79 characters, the notebooks' longest
+    line: no cell hides the end of a line behind a scrollbar."""
+    page = page_at(1280)
+    failures, n = [], 0
+    for name in FIGURE_PAGES:
+        _open(page, f"{docs_site}{name}.html")
+        for cell in page.evaluate(_CODE_CELLS):
+            n += 1
+            if cell["fits"] < CODE_CHARS or (cell["scrolls"] and cell["longest"] <= CODE_CHARS):
+                failures.append(f"{name}: room for {cell['fits']} characters, longest line {cell['longest']}"
+                                f"{', scrolls' if cell['scrolls'] else ''}: {cell['text']!r}")
+    assert n > 0, "no code cell found on the notebook pages"
+    assert not failures, f"{len(failures)} of {n} code cells at 1280 px:\n" + "\n".join(failures[:20])
+
+
+_SIDEWAYS = """() => {
+    const right = innerWidth + 1;
+    const scrollsByItself = e => ['auto', 'scroll'].includes(getComputedStyle(e).overflowX)
+                                 && e.getBoundingClientRect().right <= right;
+    const outside = [...document.querySelectorAll('article *')].filter(e => {
+        const r = e.getBoundingClientRect();
+        if (r.width === 0 || r.right <= right) return false;
+        if (e.closest('mjx-assistive-mml')) return false;   // MathJax's invisible copy for screen readers
+        for (let a = e.parentElement; a && a.tagName !== 'ARTICLE'; a = a.parentElement) {
+            if (scrollsByItself(a)) return false;   // a code block, an output, a formula, a table
+        }
+        return true;
+    });
+    return {page: document.documentElement.scrollWidth - innerWidth,
+            outside: outside.slice(0, 4).map(e => `${e.tagName.toLowerCase()}.${e.className} reaches `
+                + `${Math.round(e.getBoundingClientRect().right)} px: ${(e.textContent || '').trim().slice(0, 50)}`)};
+}"""
+
+
+def test_no_page_scrolls_sideways_on_a_phone(docs_site: str, page_at: Callable[[int], Any], shoot: Any) -> None:
+    """At 390 px no page is wider than the screen, and no text of an article reaches past its right
+    edge (long signatures, type annotations and inline code wrap); only boxes that scroll by
+    themselves — code, outputs, formulas, tables — may be wider inside."""
+    page = page_at(390)
+    failures = []
+    for name in PAGES:
+        _open(page, f"{docs_site}{name}.html")
+        found = page.evaluate(_SIDEWAYS)
+        if found["page"] > 0 or found["outside"]:
+            failures.append(f"{name}: the page is {found['page']} px wider than the screen; "
+                            + "; ".join(found["outside"]))
+    assert not failures, "at 390 px:\n" + "\n".join(failures)
