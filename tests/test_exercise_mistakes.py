@@ -496,6 +496,7 @@ def test_every_hint_of_the_homework_checkers_is_reached() -> None:
         check(lambda *a: (_ for _ in ()).throw(NotImplementedError()), quiet=True)
     JAC(_difference("forward", 1e-2), quiet=True)
     JAC(lambda sk, th, ch: 1.1 * SH.chain_jacobian(sk, th, ch), quiet=True)
+    assert "theta you are given" in JAC(lambda sk, th, ch: SH.chain_jacobian(sk, problem()[1], ch), quiet=True).hint
     JAC(lambda sk, th, ch: np.degrees(SH.chain_jacobian(sk, th, ch)), quiet=True)
     JAC(lambda sk, th, ch: homework_jacobian.wrong_jacobian(sk, th, ch, "W"), quiet=True)
     PINV(lambda J, tol: 2 * SH.pinv_tol(J, tol), quiet=True)

@@ -136,6 +136,10 @@ def _reason(sk: Skeleton, theta: Array, chain: Chain, got: Array, J: Array, t: C
             raise Hint(why)
     if (moved := _permutation(sk, theta, chain, got, J)) is not None:
         raise Hint(moved)
+    start = problem()[1]
+    if not np.array_equal(theta, start) and _test(sk, theta, chain, got, jacobian(sk, start, chain)).passed:
+        raise Hint("your J is right at the homework's start pose but it stays that J at the other poses: "
+                   "compute it at the theta you are given (not a pose from outside the function)")
     first, bad = _first_applied(sk, chain), t.bad
     n_bad = f"{int(bad.sum())} of {chain.n_dof} columns"
     if t.numerical:
