@@ -107,8 +107,10 @@ def _symptom(errors: Array, theta: Any, step: float, max_iter: int) -> None:
     if np.shape(theta) == np.shape(theta0):
         moved = np.flatnonzero(np.abs(np.asarray(theta, dtype=float) - theta0) > 1e-12)
         if len(moved) == 1:
-            raise Hint(named("one_joint", f"only entry {int(moved[0])} of theta moved, one angle: update every "
-                             "chain angle, theta[chain.dof] += step * dtheta"))
+            dof = dict(zip(chain.dof.tolist(), chain.dof_names, strict=True)).get(int(moved[0]))
+            which = ".".join(dof) if dof else f"entry {int(moved[0])} of theta"
+            raise Hint(named("one_joint", f"only {which} moved, one angle: update every chain angle, "
+                             "theta[chain.dof] += step * dtheta"))
     ref1, _ = _reference(1.0, max_iter)
     if len(errors) == len(ref1) and close(errors, ref1, rtol=1e-6):
         raise Hint(named("full_step", f"your loop takes full steps (step 1): multiply J⁺e by step = {step:g}"))
