@@ -1,7 +1,12 @@
-"""ikteach against ikpy, a Pinocchio CLIK loop and robotics-toolbox-python, side by side in one run.
+"""ikteach against ik.js (the page's solver, under Node), ikpy, a Pinocchio CLIK loop and
+robotics-toolbox-python, side by side in one run.
 
     /work/venv/bin/pip install -e '.[bench]'      # ikpy, pin, roboticstoolbox-python
     python benchmarks/bench_ik.py [--n 200] [--quick]
+
+``ik.js`` runs under ``node`` (when it is on the PATH) on the same chain (``ikteach.page_model``),
+targets, start pose and tolerance; its times are medians of single solves timed inside Node
+(``process.hrtime``, after a warm-up), and its poses are compared with ``ikteach.solve``'s.
 
 The problem (issue 3): a 12-DOF human arm, 4 bones of lengths 0.18, 0.30, 0.25, 0.08 m, each joint
 ``rx ry rz`` (ASF order: ``M = Rz Ry Rx``, i.e. in the parent's frame rotate about z, then y, then
@@ -17,9 +22,13 @@ scaling with the number of DOF.
 from __future__ import annotations
 
 import argparse
+import json
 import math
+import shutil
+import subprocess
 import time
 import warnings
+from pathlib import Path
 
 import numpy as np
 
@@ -112,6 +121,45 @@ def pin_clik(pin, model, data, fid, target, q0, tol, it_max=200, damp=1e-6):
     return q, False, it_max
 
 
+# -- ik.js under Node ----------------------------------------------------------------------------
+
+IK_JS = Path(__file__).resolve().parents[1] / "ikteach" / "viz" / "static" / "ik.js"
+NODE_RUNNER = Path(__file__).resolve().parent / "ik_node.mjs"
+
+
+def run_ikjs(model: dict, problems: list[dict], repeat: int = 5) -> dict | None:
+    """``benchmarks/ik_node.mjs`` on ``problems``: ``{results, ms}``, or ``None`` without node."""
+    node = shutil.which("node")
+    if node is None:
+        print("  node not found: ik.js not measured")
+        return None
+    doc = json.dumps({"ik": str(IK_JS), "model": model, "problems": problems, "repeat": repeat, "warmup": 3})
+    out = subprocess.run([node, str(NODE_RUNNER)], input=doc, capture_output=True, text=True, check=True,
+                         timeout=1200)
+    return json.loads(out.stdout)
+
+
+def ikjs_single(sk, ch, T, fk) -> dict:
+    """ik.js lm and dls on the 12-DOF arm: ``{name: (seconds per solve, success, note)}``."""
+    model = ik.page_model(ch, Q0_IK)
+    rows = {}
+    for method in ("lm", "dls"):
+        got = run_ikjs(model, [{"target": t.tolist(), "options": {"method": method, "tol": TOL, "max_iter": 200}}
+                               for t in T])
+        if got is None:
+            return rows
+        dev, same = 0.0, 0
+        for t, r in zip(T, got["results"], strict=True):
+            py = ik.solve(sk, Q0_IK, t, ch, method=method, tol=TOL, max_iter=200)
+            same += py.reason == r["reason"] and py.iterations == r["iterations"]
+            dev = max(dev, float(np.abs(np.asarray(r["theta"]) - py.theta).max()))
+        ok = [np.linalg.norm(fk(np.asarray(r["theta"])) - t) < TOL for t, r in zip(T, got["results"], strict=True)]
+        note = (f"node {got['node']}; same reason and iterations as Python {same}/{len(T)}, "
+                f"max pose difference {dev:.1e} rad")
+        rows[f"ik.js {method} (node)"] = ([m / 1e3 for m in got["ms"]], ok, note)
+    return rows
+
+
 # -- sections ------------------------------------------------------------------------------------
 
 def section_single(n: int, n_ikpy: int, seed: int = 0) -> dict:
@@ -141,6 +189,10 @@ def section_single(n: int, n_ikpy: int, seed: int = 0) -> dict:
             ok.append(np.linalg.norm(fk(r.pose.theta) - t) < TOL)
             its.append(r.iterations)
         report(f"ikteach solve {method}", ts, ok, f"median {np.median(its):g} iterations")
+
+    node_rows = ikjs_single(sk, ch, T, fk)
+    for name, (ts, ok, extra) in node_rows.items():
+        report(name, ts, ok, extra)
 
     try:
         import roboticstoolbox  # noqa: F401
@@ -198,6 +250,8 @@ def section_single(n: int, n_ikpy: int, seed: int = 0) -> dict:
     for k, (ms, _) in rows.items():
         if not k.startswith("ikteach"):
             print(f"  ratio {k} / ikteach lm: {ms / base:8.2f}x")
+    if "ik.js lm (node)" in rows and "rtb C++ ik_LM" in rows:
+        print(f"  ratio ik.js lm (node) / rtb C++ ik_LM: {rows['ik.js lm (node)'][0] / rows['rtb C++ ik_LM'][0]:8.2f}x")
     return rows
 
 

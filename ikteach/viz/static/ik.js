@@ -42,6 +42,8 @@ const fmt = (v) => (Array.isArray(v) ? `[${v.map(fmt).join(", ")}]` : typeof v =
 // ---- model/rotation.py ----------------------------------------------------------------------------
 
 const I3 = () => [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
+const IDENTITY = Object.freeze(I3().map((r) => Object.freeze(r)));  // W_p of the root
+const ORIGIN = Object.freeze([0, 0, 0]);                               // start_p of the root
 
 /** R(axis, angle): the right-handed rotation about coordinate axis 0/1/2 = x/y/z (axis_rotation). */
 export function axisRotation(axis, angle) {
@@ -175,7 +177,7 @@ export function prepare(model) {
     rotIdx: model.dof.rot_idx, rotAxes: model.dof.rot_axes, transIdx: model.dof.trans_idx,
     transAxes: model.dof.trans_axes,
     lower: limitsOf(model.dof.lower, -Infinity), upper: limitsOf(model.dof.upper, Infinity),
-    chains: new Map(),
+    chains: new Map(), byChain: new WeakMap(),
   };
   PREPARED.set(model, prep);
   return prep;
@@ -312,19 +314,26 @@ function checkChain(prep, chain) {
 /** The pose-independent tables of a chain (kernel.py, _compile): the bones to visit (the effectors
  * and their ancestors, parents first), which effectors each moves, the column of each chain DOF. */
 function program(prep, chain) {
+  const mine = prep.byChain.get(chain);
+  if (mine) return mine;
   const key = JSON.stringify([chain.dof, chain.effectors, chain.ends]);
   const cached = prep.chains.get(key);
-  if (cached) return cached;
+  if (cached) { prep.byChain.set(chain, cached); return cached; }
   const effectors = checkChain(prep, chain);
   const need = new Set();
   for (const e of effectors) for (const b of ancestors(prep, e)) need.add(b);
   const visit = [...need].sort((a, b) => a - b);
   const col = new Map(chain.dof.map((k, c) => [k, c]));
-  const drives = new Map(visit.map((b) => [b, new Set()]));
-  effectors.forEach((e, l) => { for (const b of ancestors(prep, e)) drives.get(b).add(l); });
+  const drives = [];   // drives[b][l]: bone b is an ancestor of effector l (or l itself)
+  for (const b of visit) drives[b] = new Uint8Array(effectors.length);
+  effectors.forEach((e, l) => { for (const b of ancestors(prep, e)) drives[b][l] = 1; });
   const fixed = visit.filter((b) => prep.rotIdx[b].every((k) => !col.has(k)));  // no chain DOF turns them
-  const prog = { chain, effectors, visit, col, drives, fixed, n: chain.dof.length, m: 3 * effectors.length };
+  const dofs = (idx, axes) => idx.map((k, j) => [k, axes[j], col.has(k) ? col.get(k) : -1]);  // [θ index, axis, column]
+  const rot = [], trans = [];
+  for (const b of visit) { rot[b] = dofs(prep.rotIdx[b], prep.rotAxes[b]); trans[b] = dofs(prep.transIdx[b], prep.transAxes[b]); }
+  const prog = { chain, effectors, visit, col, drives, fixed, rot, trans, n: chain.dof.length, m: 3 * effectors.length };
   prep.chains.set(key, prog);
+  prep.byChain.set(chain, prog);
   return prog;
 }
 
@@ -343,33 +352,30 @@ function fixedRotations(prep, prog, th) {
  *   start_i = start_p + W_p (t_i + τ_i);   G = W_p C_i, a_k = G e_axis, G ← G R(axis, θ_k);   W_i = G C_i⁻¹
  * (jacobian.py, world_axes: each axis is the column of G just before its own rotation). */
 export function chainFrames(prep, prog, th, fixed, jac = true) {
-  const W = new Map(), P = new Map(), axes = [], taxes = [];
-  const identity = I3(), origin = [0, 0, 0];
+  const W = new Array(prep.nBones), P = new Array(prep.nBones), axes = [], taxes = [];
   for (const b of prog.visit) {
     const p = prep.parent[b];
-    const Wp = p >= 0 ? W.get(p) : identity;
-    const t = translation(prep, b, th);
-    if (jac) {
-      prep.transIdx[b].forEach((k, j) => {
-        if (prog.col.has(k)) taxes.push([prog.col.get(k), b, column(Wp, prep.transAxes[b][j])]);  // W_p e_k
-      });
+    const Wp = p >= 0 ? W[p] : IDENTITY;
+    const t = prep.offset[b].slice();                          // t_i + τ_i
+    for (const [k, axis, c] of prog.trans[b]) {
+      t[axis] += th[k];
+      if (jac && c >= 0) taxes.push([c, b, column(Wp, axis)]);  // W_p e_k
     }
-    const pivot = affine(p >= 0 ? P.get(p) : origin, Wp, t);   // start_i = start_p + W_p (t_i + τ_i)
-    P.set(b, pivot);
+    const pivot = affine(p >= 0 ? P[p] : ORIGIN, Wp, t);       // start_i = start_p + W_p (t_i + τ_i)
+    P[b] = pivot;
     if (fixed.has(b)) {
       const L = fixed.get(b);
-      W.set(b, L === null ? Wp : matmul3(Wp, L));              // W_i = W_p (C_i M_i C_i⁻¹)
+      W[b] = L === null ? Wp : matmul3(Wp, L);                 // W_i = W_p (C_i M_i C_i⁻¹)
       continue;
     }
-    const G = prep.plainC[b] ? Wp.map((r) => r.slice()) : matmul3(Wp, prep.C[b]);
-    prep.rotIdx[b].forEach((k, j) => {
-      const axis = prep.rotAxes[b][j];
-      if (jac && prog.col.has(k)) axes.push([prog.col.get(k), b, column(G, axis), pivot]);  // a_k = G e_axis
+    const G = prep.plainC[b] ? [Wp[0].slice(), Wp[1].slice(), Wp[2].slice()] : matmul3(Wp, prep.C[b]);
+    for (const [k, axis, c] of prog.rot[b]) {
+      if (jac && c >= 0) axes.push([c, b, column(G, axis), pivot]);  // a_k = G e_axis
       turnColumns(G, axis, th[k]);                             // G ← G R(axis, θ_k)
-    });
-    W.set(b, prep.plainC[b] ? G : matmul3(G, prep.Cinv[b]));   // W_i = G C_i⁻¹
+    }
+    W[b] = prep.plainC[b] ? G : matmul3(G, prep.Cinv[b]);      // W_i = G C_i⁻¹
   }
-  const xs = prog.effectors.map((e) => affine(P.get(e), W.get(e), prep.vector[e]));  // x_l = start_e + W_e v_e
+  const xs = prog.effectors.map((e) => affine(P[e], W[e], prep.vector[e]));  // x_l = start_e + W_e v_e
   return { xs, axes, taxes, P };
 }
 
@@ -378,21 +384,24 @@ export function chainFrames(prep, prog, th, fixed, jac = true) {
  * and zero when bone i is not an ancestor of the effector (jacobian.py, jacobian). */
 export function pointRows(prep, prog, th, fixed, jac = true) {
   const { xs, axes, taxes } = chainFrames(prep, prog, th, fixed, jac);
-  const x = xs.flat();
+  const x = [];
+  for (const xl of xs) x.push(xl[0], xl[1], xl[2]);
   if (!jac) return { x, J: null };
-  const J = Array.from({ length: prog.m }, () => new Array(prog.n).fill(0));
-  xs.forEach((xl, l) => {
+  const J = [];
+  for (let r = 0; r < prog.m; r++) J.push(new Array(prog.n).fill(0));
+  for (let l = 0; l < xs.length; l++) {
+    const xl = xs[l], J0 = J[3 * l], J1 = J[3 * l + 1], J2 = J[3 * l + 2];
     for (const [c, b, u, p] of axes) {
-      if (!prog.drives.get(b).has(l)) continue;
+      if (!prog.drives[b][l]) continue;
       const r0 = xl[0] - p[0], r1 = xl[1] - p[1], r2 = xl[2] - p[2];   // lever arm x − p_i
-      J[3 * l][c] = u[1] * r2 - u[2] * r1;                                // a × r
-      J[3 * l + 1][c] = u[2] * r0 - u[0] * r2;
-      J[3 * l + 2][c] = u[0] * r1 - u[1] * r0;
+      J0[c] = u[1] * r2 - u[2] * r1;                                     // a × r
+      J1[c] = u[2] * r0 - u[0] * r2;
+      J2[c] = u[0] * r1 - u[1] * r0;
     }
     for (const [c, b, u] of taxes) {
-      if (prog.drives.get(b).has(l)) { J[3 * l][c] = u[0]; J[3 * l + 1][c] = u[1]; J[3 * l + 2][c] = u[2]; }
+      if (prog.drives[b][l]) { J0[c] = u[0]; J1[c] = u[1]; J2[c] = u[2]; }
     }
-  });
+  }
   return { x, J };
 }
 
@@ -714,9 +723,9 @@ function ccdSweep(P, q0) {
     const rot = axes.find((ax) => ax[0] === c), tr = taxes.find((ax) => ax[0] === c);
     if (!rot && !tr) continue;   // a bone on the path that moves no effector (start on another branch)
     const b = rot ? rot[1] : tr[1], a = rot ? rot[2] : tr[2];
-    const drives = P.prog.drives.get(b);
-    const pairs = xs.map((x, l) => [x, P.target[l]]).filter((_, l) => drives.has(l));
-    q[c] += rot ? rotationDelta(a, pivots.get(b), pairs) : translationDelta(a, pairs);
+    const drives = P.prog.drives[b];
+    const pairs = xs.map((x, l) => [x, P.target[l]]).filter((_, l) => drives[l]);
+    q[c] += rot ? rotationDelta(a, pivots[b], pairs) : translationDelta(a, pairs);
     if (P.limits) q[c] = Math.min(Math.max(q[c], P.lo[c]), P.hi[c]);
   }
   return q;
@@ -1131,7 +1140,7 @@ function problem(model, target, o) {
   P.q0 = q0;
   if (chain.root_translation) P.gap = -Infinity;
   else {
-    const pivot = chainFrames(prep, prog, theta, fixed, false).P.get(boneIndex(prep, chain.first_pivot));
+    const pivot = chainFrames(prep, prog, theta, fixed, false).P[boneIndex(prep, chain.first_pivot)];
     P.gap = Math.hypot(P.target[0][0] - pivot[0], P.target[0][1] - pivot[1], P.target[0][2] - pivot[2]) - chain.reach;
   }
   P.beyond = P.gap > chain.reach * BEYOND_REL;
