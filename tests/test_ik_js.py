@@ -180,13 +180,13 @@ def test_bad_input_is_refused_by_both(node: str, all_cases: list[Case]) -> None:
 # -- deliberately broken copies of ik.js: each one is caught -------------------------------------------
 
 MUTANTS: dict[str, tuple[str, str]] = {
-    "sign of a Jacobian column": ("J[3 * l][c] = u[1] * r2 - u[2] * r1;", "J[3 * l][c] = u[2] * r1 - u[1] * r2;"),
+    "sign of a Jacobian column": ("J0[c] = u[1] * r2 - u[2] * r1;", "J0[c] = u[2] * r1 - u[1] * r2;"),
     "rotation sense of G R(axis, θ)": ("row[i] = gi * cs + gj * sn;", "row[i] = gi * cs - gj * sn;"),
-    "Euler axes in the wrong order": ("const axis = prep.rotAxes[b][j];",
-                                      "const axis = prep.rotAxes[b][prep.rotAxes[b].length - 1 - j];"),
+    "Euler axes in the wrong order": ("for (const [k, axis, c] of prog.rot[b]) {",
+                                      "for (const [k, axis, c] of [...prog.rot[b]].reverse()) {"),
     "axis x read as y": ("const i = (axis + 1) % 3, j = (axis + 2) % 3;\n  for (const row of G)",
                          "const i = (axis + 2) % 3, j = (axis + 1) % 3;\n  for (const row of G)"),
-    "C⁻¹ left out": ("W.set(b, prep.plainC[b] ? G : matmul3(G, prep.Cinv[b]));", "W.set(b, G);"),
+    "C⁻¹ left out": ("W[b] = prep.plainC[b] ? G : matmul3(G, prep.Cinv[b]);", "W[b] = G;"),
     "converged at 2 tol": ('if (err < this.tol) return "converged";\n    const slow',
                            'if (err < 2 * this.tol) return "converged";\n    const slow'),
     "beyond reach at 1e-3": ("export const BEYOND_REL = 1e-9;", "export const BEYOND_REL = 1e-3;"),

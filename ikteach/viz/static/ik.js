@@ -781,7 +781,7 @@ function fabrikTree(P) {
   const parent = bones.map((b) => { const u = above(prep.parent[b]); return u >= 0 ? nodeOf.get(u) : -1; });
   const free = bones.map((b, n) => parent[n] < 0 && moving.get(b).some(([, rot]) => !rot));
   for (const l of effs) parent.push(nodeOf.get(owner[l]));
-  const where = [...bones.map((b) => fr.P.get(b)), ...effs.map((l) => fr.xs[l])];
+  const where = [...bones.map((b) => fr.P[b]), ...effs.map((l) => fr.xs[l])];
   const length = parent.map((p, n) => (p < 0 ? 0 : distance3(where[p], where[n])));
   const children = parent.map((_, n) => parent.map((p, c) => [p, c]).filter(([p]) => p === n).map(([, c]) => c));
   const below = parent.map(() => []);
@@ -792,7 +792,7 @@ function fabrikTree(P) {
   };
 }
 
-const fabrikPositions = (tree, fr) => tree.bone.map((b, n) => (b >= 0 ? fr.P.get(b) : fr.xs[tree.effector[n]]));
+const fabrikPositions = (tree, fr) => tree.bone.map((b, n) => (b >= 0 ? fr.P[b] : fr.xs[tree.effector[n]]));
 
 /** The point at distance L from a towards b (along `fallback` when b = a). */
 function toward(a, b, L, fallback) {
@@ -845,7 +845,7 @@ function fabrikRecover(P, tree, q, fr, reached) {
       const now = fabrikPositions(tree, fr);
       if (rot) {
         const a = fr.axes.find((ax) => ax[0] === c)[2];
-        q[c] += turnAngle(a, fr.P.get(tree.bone[n]), tree.below[n].map((k) => [now[k], reached[k]]));
+        q[c] += turnAngle(a, fr.P[tree.bone[n]], tree.below[n].map((k) => [now[k], reached[k]]));
       } else {
         const a = fr.taxes.find((ax) => ax[0] === c)[2], x = now[n], t = reached[n];
         q[c] += (t[0] - x[0]) * a[0] + (t[1] - x[1]) * a[1] + (t[2] - x[2]) * a[2];

@@ -1,0 +1,250 @@
+"""Benchmark: a class of N browsers against ``ikteach app`` (the reach page without kernels).
+
+    python benchmarks/bench_class.py [--n 30] [--drag-s 10] [--fetches 300] [--asf F --amc F --scale S]
+
+Starts ``ikteach app`` on a free loopback port, then, in one headless Chromium (Debian's
+``/usr/bin/chromium``), opens ``--n`` browser contexts that all load the page at once and measures:
+
+* **time to the panel** per visitor: from the navigation to the panel drawn (the view's first frame
+  and the readout visible), median / p90 / max, and how many got it within 10 s;
+* **input → pose** per visitor while every visitor drags the red ball for ``--drag-s`` seconds
+  (mouse moves go round the visitors): in the page, the time from a ``pointermove`` to the next
+  frame the view draws (``data-frames`` of ``.ikteach-view`` changes) and to the next readout
+  change (the solve the page did); per visitor the median, then the median and p90 over visitors,
+  and poses per second;
+* **the server**: its processes (itself and any child: a kernel would be one) and their RSS, peak
+  during the run and 5 s after every tab closed;
+* **plain HTTP**: ``--fetches`` concurrent fetches of the page and its assets (threads,
+  ``urllib``), how many were served with the right bytes, and the wall time.
+
+Loopback only; N ≤ 60 and fetches ≤ 1000 (it is a benchmark, not a load generator). Timing lives
+here, never in the tests (``tests/browser/test_app_static.py`` checks correctness).
+"""
+
+from __future__ import annotations
+
+import argparse
+import concurrent.futures
+import math
+import os
+import socket
+import statistics
+import subprocess
+import sys
+import threading
+import time
+import urllib.request
+from pathlib import Path
+from typing import Any
+
+REPO = Path(__file__).resolve().parent.parent
+CHROMIUM = "/usr/bin/chromium"
+ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
+        "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage"]
+ASSETS = ["", "state.json", "static/widgets.js", "static/app.css", "static/ik.js", "static/reach_view.bundle.js",
+          "static/reach_view.css"]
+
+# In the page: pointermove time → next view frame / next readout change.
+PROBE = """
+() => {
+  const view = document.querySelector('.ikteach-view');
+  const readout = document.querySelector('.ikteach-readout');
+  const s = window.__bench = { frame: [], readout: [], moves: 0, last: null, waitFrame: false, waitReadout: false };
+  document.addEventListener('pointermove', () => {
+    s.moves += 1; s.last = performance.now(); s.waitFrame = true; s.waitReadout = true;
+  }, true);
+  new MutationObserver(() => {
+    if (s.waitFrame) { s.frame.push(performance.now() - s.last); s.waitFrame = false; }
+  }).observe(view, { attributes: true, attributeFilter: ['data-frames'] });
+  new MutationObserver(() => {
+    if (s.waitReadout) { s.readout.push(performance.now() - s.last); s.waitReadout = false; }
+  }).observe(readout, { subtree: true, childList: true, characterData: true });
+  return true;
+}
+"""
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+def pct(xs: list[float], q: float) -> float:
+    if not xs:
+        return float("nan")
+    ys = sorted(xs)
+    return ys[min(len(ys) - 1, int(q * (len(ys) - 1) + 0.5))]
+
+
+def server_usage(pid: int) -> tuple[int, float]:
+    """(processes, RSS in MB) of the server and all its children."""
+    import psutil
+
+    try:
+        root = psutil.Process(pid)
+        procs = [root, *root.children(recursive=True)]
+    except psutil.NoSuchProcess:
+        return 0, 0.0
+    rss = 0
+    for p in procs:
+        try:
+            rss += p.memory_info().rss
+        except psutil.NoSuchProcess:
+            pass
+    return len(procs), rss / 2**20
+
+
+class Sampler(threading.Thread):
+    """The server's peak process count and RSS, sampled every 0.2 s."""
+
+    def __init__(self, pid: int) -> None:
+        super().__init__(daemon=True)
+        self.pid, self.peak_procs, self.peak_rss, self.stop = pid, 0, 0.0, threading.Event()
+
+    def run(self) -> None:
+        while not self.stop.is_set():
+            n, rss = server_usage(self.pid)
+            self.peak_procs, self.peak_rss = max(self.peak_procs, n), max(self.peak_rss, rss)
+            time.sleep(0.2)
+
+
+def start_app(port: int, extra: list[str]) -> subprocess.Popen[bytes]:
+    env = {k: v for k, v in os.environ.items() if not k.startswith("IKTEACH_")}
+    env["PYTHONPATH"] = str(REPO) + os.pathsep + env.get("PYTHONPATH", "")
+    proc = subprocess.Popen([sys.executable, "-m", "ikteach", "app", "--port", str(port), *extra], env=env,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, stdin=subprocess.DEVNULL,
+                            start_new_session=True)
+    deadline = time.monotonic() + 180
+    while time.monotonic() < deadline:
+        try:
+            with urllib.request.urlopen(f"http://127.0.0.1:{port}/state.json", timeout=2):
+                return proc
+        except OSError:
+            if proc.poll() is not None:
+                raise SystemExit(f"ikteach app exited with {proc.returncode}") from None
+            time.sleep(0.2)
+    proc.kill()
+    raise SystemExit("ikteach app did not answer within 180 s")
+
+
+def fetches(url: str, n: int) -> tuple[int, float]:
+    """``n`` concurrent fetches of the page and its assets: (served with the right bytes, seconds)."""
+    want = {a: urllib.request.urlopen(url + a, timeout=60).read() for a in ASSETS}
+
+    def one(k: int) -> bool:
+        a = ASSETS[k % len(ASSETS)]
+        try:
+            with urllib.request.urlopen(url + a, timeout=120) as r:
+                return r.status == 200 and r.read() == want[a]
+        except OSError:
+            return False
+
+    t0 = time.perf_counter()
+    with concurrent.futures.ThreadPoolExecutor(n) as pool:
+        ok = sum(pool.map(one, range(n)))
+    return ok, time.perf_counter() - t0
+
+
+def ball(page: Any) -> tuple[float, float]:
+    p = page.locator(".ikteach-view").first.evaluate("e => e.__ikteach.targetScreen()")
+    return float(p["x"]), float(p["y"])
+
+
+def visitors(url: str, n: int, drag_s: float) -> dict[str, Any]:
+    from playwright.sync_api import sync_playwright
+
+    out: dict[str, Any] = {}
+    with sync_playwright() as pw:
+        browser = pw.chromium.launch(executable_path=CHROMIUM, headless=True, args=ARGS)
+        contexts = [browser.new_context(viewport={"width": 1100, "height": 900}) for _ in range(n)]
+        pages = [c.new_page() for c in contexts]
+        t_nav = []
+        for pg in pages:  # all of them load at once
+            t_nav.append(time.monotonic())
+            pg.goto(url, wait_until="commit", timeout=300_000)
+        ready: list[float | None] = [None] * n
+        deadline = time.monotonic() + 240
+        while time.monotonic() < deadline and any(r is None for r in ready):
+            for k, pg in enumerate(pages):
+                if ready[k] is None and pg.evaluate(
+                        "() => !!document.querySelector('#panel[data-ready=\"1\"]') && "
+                        "+(document.querySelector('.ikteach-view')?.dataset.frames || 0) > 0 && "
+                        "!!document.querySelector('.ikteach-readout .ikteach-iterations')"):
+                    ready[k] = time.monotonic() - t_nav[k]
+            time.sleep(0.05)
+        got = [r for r in ready if r is not None]
+        out["panel_s"] = got
+        out["panel_missing"] = n - len(got)
+        live = [pg for pg, r in zip(pages, ready, strict=True) if r is not None]
+        start = []
+        for pg in live:
+            pg.evaluate(PROBE)
+            x, y = ball(pg)
+            start.append((x, y))
+            pg.mouse.move(x, y)
+            pg.mouse.down()
+        t0, step = time.monotonic(), 0
+        while time.monotonic() - t0 < drag_s:
+            step += 1
+            a = 2 * math.pi * step / 40
+            for pg, (x, y) in zip(live, start, strict=True):  # round and round, 30 px about the start
+                pg.mouse.move(x + 30 * (1 - math.cos(a)), y + 30 * math.sin(a))
+        for pg in live:
+            pg.mouse.up()
+        stats = [pg.evaluate("() => window.__bench") for pg in live]
+        out["frame_ms"] = [statistics.median(s["frame"]) for s in stats if s["frame"]]
+        out["readout_ms"] = [statistics.median(s["readout"]) for s in stats if s["readout"]]
+        out["poses_per_s"] = [len(s["readout"]) / drag_s for s in stats]
+        out["moves"] = sum(s["moves"] for s in stats)
+        for c in contexts:
+            c.close()
+        browser.close()
+    return out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--n", type=int, default=30, help="browser contexts (default 30, at most 60)")
+    ap.add_argument("--drag-s", type=float, default=10.0, help="seconds every visitor drags (default 10)")
+    ap.add_argument("--fetches", type=int, default=300, help="concurrent plain HTTP fetches (default 300)")
+    ap.add_argument("--asf")
+    ap.add_argument("--amc")
+    ap.add_argument("--scale")
+    a = ap.parse_args()
+    n, n_fetch = max(1, min(a.n, 60)), max(1, min(a.fetches, 1000))
+    extra = [x for k in ("asf", "amc", "scale") if getattr(a, k) for x in (f"--{k}", str(getattr(a, k)))]
+    port = free_port()
+    url = f"http://127.0.0.1:{port}/"
+    t0 = time.monotonic()
+    proc = start_app(port, extra)
+    print(f"ikteach app up in {time.monotonic() - t0:.1f} s at {url}; load average {os.getloadavg()[0]:.1f}")
+    sampler = Sampler(proc.pid)
+    sampler.start()
+    try:
+        ok, secs = fetches(url, n_fetch)
+        print(f"{n_fetch} concurrent fetches of the page and its assets: {ok} served with the right bytes "
+              f"in {secs:.2f} s")
+        r = visitors(url, n, a.drag_s)
+        p = r["panel_s"]
+        print(f"{n} visitors at once: panel for {len(p)} (missing {r['panel_missing']}); time to panel median "
+              f"{statistics.median(p):.2f} s, p90 {pct(p, 0.9):.2f} s, max {max(p):.2f} s; "
+              f"within 10 s: {sum(t <= 10 for t in p)}")
+        f, ro = r["frame_ms"], r["readout_ms"]
+        print(f"dragging {a.drag_s:g} s each ({r['moves']} pointer moves): input -> next frame, per-visitor medians: "
+              f"median {statistics.median(f):.1f} ms, p90 {pct(f, 0.9):.1f} ms; input -> readout (the page's solve): "
+              f"median {statistics.median(ro) if ro else float('nan'):.1f} ms, p90 {pct(ro, 0.9):.1f} ms; poses per "
+              f"second per visitor: median {statistics.median(r['poses_per_s']):.1f}")
+    finally:
+        sampler.stop.set()
+        sampler.join()
+    print(f"server during the run: peak {sampler.peak_procs} process(es), peak RSS {sampler.peak_rss:.0f} MB")
+    time.sleep(5)
+    procs, rss = server_usage(proc.pid)
+    print(f"server 5 s after the tabs closed: {procs} process(es), RSS {rss:.0f} MB")
+    proc.terminate()
+    proc.wait(30)
+
+
+if __name__ == "__main__":
+    main()
