@@ -108,6 +108,9 @@ myst_heading_anchors = 3
 # The kernels of the build see the bundled skeleton, whatever the shell that started it says.
 for _var in ("IKTEACH_ASF", "IKTEACH_AMC", "IKTEACH_SCALE"):
     os.environ.pop(_var, None)
+# The reach view's saved state imports the bundle the site serves (_static/vendor/ikteach/) instead of
+# inlining 0.5 MB of three.js and ik.js into every page (ikteach.viz.skeleton_view.view_esm).
+os.environ["IKTEACH_VIEW_ESM"] = "site"
 # (MPLBACKEND=Agg, right for tests, would hide every figure of the site.)
 os.environ["MPLBACKEND"] = "module://matplotlib_inline.backend_inline"
 
@@ -148,6 +151,9 @@ napoleon_use_rtype = False
 html_theme = "sphinx_book_theme"
 html_title = "ikteach: inverse kinematics, step by step"
 html_static_path = ["_static"]
+# _templates/webpack-macros.html: the theme's macros without its Font Awesome JavaScript (1.5 MB, half
+# a text page's weight); the icons come from the Font Awesome web font its CSS already loads.
+templates_path = ["_templates"]
 html_css_files = ["ikteach.css"]
 html_js_files = ["ikteach.js"]
 REPOSITORY_URL = os.environ.get("IKTEACH_REPOSITORY_URL", "").rstrip("/")

@@ -1,4 +1,5 @@
-"""Fetch the JavaScript the static site serves itself: MathJax, RequireJS, the widget manager.
+"""Fetch the JavaScript the static site serves itself: MathJax, RequireJS, the widget manager (and
+copy the reach view's bundle from the ikteach package).
 
 The site must not depend on a CDN (the course is read offline, in classrooms behind firewalls and
 in CI), so the three packages come from the npm registry once, with ``npm``, and only the files the
@@ -61,6 +62,21 @@ def copy_anywidget() -> None:
         shutil.copy2(f, dst.parent / f.name)
 
 
+def copy_view() -> None:
+    """The reach view's bundle (three.js and ik.js in one ES module, from the ikteach package) at
+    ``vendor/ikteach/``: the saved widget state of a page only imports it from there (the kernels
+    of the build run with ``IKTEACH_VIEW_ESM=site``), so the site serves it once, not in every page."""
+    import importlib.resources
+
+    static = importlib.resources.files("ikteach.viz") / "static"
+    dst = VENDOR / "ikteach"
+    dst.mkdir(parents=True, exist_ok=True)
+    for name in ("reach_view.bundle.js", "three.LICENSE"):
+        data = (static / name).read_bytes()
+        if not (dst / name).is_file() or (dst / name).read_bytes() != data:
+            (dst / name).write_bytes(data)
+
+
 def _version(name: str) -> str:
     from importlib.metadata import version
 
@@ -70,6 +86,7 @@ def _version(name: str) -> str:
 def fetch(force: bool = False) -> None:
     if is_complete() and not force:
         copy_anywidget()
+        copy_view()
         return
     npm = shutil.which("npm")
     if npm is None:
@@ -98,6 +115,7 @@ def fetch(force: bool = False) -> None:
     if not is_complete():
         raise SystemExit(f"docs/fetch_js.py: {VENDOR} is incomplete after npm install")
     copy_anywidget()
+    copy_view()
 
 
 if __name__ == "__main__":

@@ -255,7 +255,6 @@ def test_fmt_number_is_plain():
 # --- the browser view (three.js in the page; the kernel sends numbers) ------------------------------
 def browser_panel(humanoid, **kw):
     sk, motion = humanoid
-    kw.setdefault("precompute", 0)
     return ReachPanel(sk, motion.pose(0), view="browser", **kw)
 
 
@@ -284,12 +283,97 @@ def test_browser_view_bundle_is_built_from_its_source():
     from importlib import resources
 
     static = resources.files("ikteach.viz") / "static"
-    src = (static / "reach_view.js").read_bytes()
     first = (static / "reach_view.bundle.js").read_text().splitlines()[0]
-    assert hashlib.sha256(src).hexdigest() in first, "reach_view.js changed: run python tools/build_view_js.py"
+    for name in ("reach_view.js", "view_scene.js", "page_readout.js", "page_settings.js", "page_a11y.js", "ik.js"):
+        digest = hashlib.sha256((static / name).read_bytes()).hexdigest()
+        assert f"{name} sha256 {digest}" in first, f"{name} changed: run python tools/build_view_js.py"
     body = (static / "reach_view.bundle.js").read_text()
     assert "import(" not in body.replace("import(URL", "") and "cdn" not in body.lower(), "no module from elsewhere"
     assert (static / "three.LICENSE").read_text().startswith("The MIT License")
+
+
+def test_a_site_imports_the_bundle_instead_of_inlining_it(monkeypatch):
+    from ikteach.viz import skeleton_view as sv
+
+    monkeypatch.setenv("IKTEACH_VIEW_ESM", "site")
+    loader = sv.view_esm()
+    assert len(loader) < 500 and sv.SITE_BUNDLE in loader and sv.SITE_BASE_VAR in loader
+    assert "export default" in loader and "three" not in loader
+    monkeypatch.delenv("IKTEACH_VIEW_ESM")
+    assert sv.view_esm() == sv.view_asset("reach_view.bundle.js")
+
+
+def page_request(p, seq, t, theta0=None, **settings):
+    """The message a page that solved ``t`` from ``theta0`` sends (see ikteach.viz.page_link)."""
+    s = {**{k: v for k, v in p.settings.items() if k != "target"}, **settings}
+    th = p.pose0.theta if theta0 is None else theta0
+    return {"type": "solve", "seq": seq, "gen": p.browser_view.gen, "t": [float(v) for v in t],
+            "theta0": [float(v) for v in th], "settings": s, "max_iter": s["max_iter"]}
+
+
+def test_the_page_solves_and_the_kernel_repeats_its_request(humanoid):
+    p = browser_panel(humanoid, method="lm", tol=1e-5)
+    v = p.browser_view
+    assert p.page_solves and v.page_solve == "" and v.chain_model["format"] == "ikteach.page_model"
+    assert v.theta0 == list(p.pose0.theta) and set(v.controls) >= {"method", "step", "lam", "tol", "max_iter",
+                                                                      "limits", "warm_start", "readout", "curve"}
+    readout_before = p.readout.value
+    t = p.target + [0.04, -0.03, 0.02]
+    theta0 = p.pose0.theta + 0.01
+    p._on_view_msg(v, page_request(p, 1, t, theta0, method="pinv", step=0.7), [])
+    direct = ikteach.solve(p.sk, theta0, t, chain=p.chain, method="pinv", step=0.7, tol=1e-5, max_iter=100,
+                           lam=p.settings["lam"])
+    assert v.ack == 1 and v.pose_by == "page" and v.answer["seq"] == 1
+    np.testing.assert_allclose(v.answer["theta"], direct.pose.theta, atol=1e-12)
+    assert v.answer["reason"] == direct.reason and v.answer["iterations"] == direct.iterations
+    assert p.settings["method"] == "pinv" and p.settings["step"] == 0.7
+    # the page wrote its own readout for this solve: the kernel keeps the numbers, not the widget
+    assert p.readout.value == readout_before and f"iterations: {direct.iterations}" in p.readout_text
+    # a bad request: a one-line message, acknowledged, the pose kept
+    shown = p.pose.theta.copy()
+    p._on_view_msg(v, {**page_request(p, 2, t), "t": [float("nan"), 0.0, 0.0]}, [])
+    assert v.ack == 2 and "finite" in v.answer["message"] and "\n" not in v.answer["message"]
+    np.testing.assert_allclose(p.pose.theta, shown)
+    p._on_view_msg(v, {**page_request(p, 3, t), "t": [1.0, 2.0]}, [])
+    assert v.ack == 3 and "three numbers" in v.answer["message"]
+    p._on_view_msg(v, page_request(p, 4, t, method="no_such_rule"), [])
+    assert v.ack == 4 and "unknown method" in v.answer["message"] and p.settings["method"] == "pinv"
+    # code moved the target since the page asked: stale, acknowledged, not solved
+    n = p.n_solves
+    msg = page_request(p, 5, t)
+    p.set_target(*(p.target + [0.0, 0.01, 0.0]))
+    p._on_view_msg(v, msg, [])
+    assert v.ack == 5 and "theta" not in v.answer and "moved the target" in v.answer["message"]
+    assert p.n_solves == n + 1
+
+
+def test_a_change_from_a_page_that_solves_is_not_solved_again(humanoid):
+    p = browser_panel(humanoid)
+    p.solve()
+    n = p.n_solves
+    with p.step_w._lock_property(value=0.5):
+        p.step_w.value = 0.5  # as a page sends it
+    assert p.settings["step"] == 0.5 and p.n_solves == n
+    with p.method_w._lock_property(index=1):
+        p.method_w.index = 1
+    assert p.settings["method"] == p.method_w.value and p.n_solves == n
+    p.tol_w.value = 2e-3  # code in a cell: the kernel solves
+    assert p.n_solves == n + 1
+
+
+def test_a_python_rule_is_solved_by_the_kernel_and_the_panel_says_so(humanoid):
+    def my_rule(J, e, **_params):
+        return J.T @ np.linalg.solve(J @ J.T + 1e-2 * np.eye(J.shape[0]), e)
+
+    p = browser_panel(humanoid, method=my_rule)
+    assert not p.page_solves and "my_rule is a Python function" in p.browser_view.page_solve
+    assert "my_rule" in p.method_w.options
+    res = p.solve()
+    assert res is not None and res.iterations > 0
+    p.method_w.value = "dls"  # a rule the page has: the page solves again
+    assert p.page_solves
+    q = browser_panel(humanoid, jacobian=lambda sk, theta, chain: ikteach.jacobian(sk, theta, chain))
+    assert not q.page_solves and "jacobian=" in q.browser_view.page_solve
 
 
 def test_requests_from_the_page_coalesce_and_stale_ones_drop(humanoid):
@@ -351,23 +435,6 @@ def test_play_sends_the_solve_as_a_clip_of_poses(humanoid):
     assert np.allclose(p.artist.theta, res.history.poses[3])
     p.show_clip(res.history.poses[::2], np.repeat(p.target[None], len(res.history.poses[::2]), axis=0))
     assert p.frame_w.max == len(res.history.poses[::2]) - 1
-
-
-def test_static_pages_get_a_grid_of_precomputed_solves(humanoid):
-    import base64
-
-    p = browser_panel(humanoid, precompute=7)
-    g = p.grid
-    pivot = ikteach.forward_kinematics(p.sk, p.pose0).start_of(p.chain.first_pivot)
-    assert len(g.targets) > 50 and np.all(np.linalg.norm(g.targets - pivot, axis=1) <= p.chain.reach * (1 + 1e-9))
-    grid = p.browser_view.grid
-    assert grid["n"] == 7 and grid["method"] == "lm" and grid["count"] == len(g.targets)
-    pts = np.frombuffer(base64.b64decode(grid["points"]), dtype="<f4").reshape(len(g.targets), -1, 3)
-    k = g.nearest(p.target)
-    e = pts[k][p.browser_view.end_bone + 1]
-    if g.reason[k] == "converged":
-        assert np.linalg.norm(e - g.targets[k]) < 2e-3 * p.size
-    assert sum(r == "converged" for r in g.reason) >= 0.9 * len(g.reason)
 
 
 def test_jacobian_arrows_and_ellipsoid(humanoid):

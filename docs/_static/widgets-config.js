@@ -4,6 +4,8 @@
 (function () {
   var here = document.currentScript.src.replace(/[^/]*$/, "");
   window.__jupyter_widgets_assets_path__ = here + "vendor/html-manager/";
+  // the reach panel's view imports its bundle (three.js + ik.js) from here: one file for the site
+  window.__ikteach_static__ = here;
   if (window.require && window.require.config) {
     // (the manager derives its files' folder from these AMD modules' URLs)
     window.require.config({ paths: {

@@ -271,12 +271,16 @@ def _progress(anim: FuncAnimation, progress: bool | None, desc: str) -> tuple[Ca
 
 
 def to_html(anim: FuncAnimation, *, progress: bool | None = None, fps: float | None = None,
-            default_mode: str | None = None) -> str:
-    """``anim.to_jshtml()``: the frames embedded as PNG in a page fragment with matplotlib's player.
+            default_mode: str | None = None, alt: str = "an animation of the skeleton, frame by frame",
+            frame_format: str = "png") -> str:
+    """``anim.to_jshtml()``: the frames embedded in a page fragment with matplotlib's player.
 
     Same output as ``to_jshtml`` (cached on the animation the same way), with a progress bar for
     long renders and no silent frame dropping: the embed limit is raised to fit every frame.
-    Show it in a notebook with ``IPython.display.HTML(to_html(anim))``.
+    The frame gets ``alt`` as its text alternative and the frame slider an accessible name (WCAG 2
+    1.1.1 and 4.1.2: matplotlib's player has neither). ``frame_format="jpeg"`` embeds JPEG frames
+    (about half the bytes of PNG for a skeleton drawing). Show it in a notebook with
+    ``IPython.display.HTML(to_html(anim))``.
     """
     cached = getattr(anim, "_html_representation", None)
     if cached is not None:
@@ -287,7 +291,8 @@ def to_html(anim: FuncAnimation, *, progress: bool | None = None, fps: float | N
         default_mode = "loop" if getattr(anim, "_repeat", False) else "once"
     cb, bar = _progress(anim, progress, "rendering HTML")
     try:
-        with tempfile.TemporaryDirectory() as tmp, mpl.rc_context({"animation.embed_limit": 2.0**12}):
+        with tempfile.TemporaryDirectory() as tmp, mpl.rc_context({"animation.embed_limit": 2.0**12,
+                                                                   "animation.frame_format": frame_format}):
             path = Path(tmp, "anim.html")
             writer = HTMLWriter(fps=fps,  # type: ignore[arg-type]  # stubs: int; any number works
                                 embed_frames=True, default_mode=default_mode)
@@ -296,8 +301,17 @@ def to_html(anim: FuncAnimation, *, progress: bool | None = None, fps: float | N
     finally:
         if bar is not None:
             bar.close()
+    html = _accessible(html, alt)
     anim._html_representation = html  # type: ignore[attr-defined]
     return html
+
+
+def _accessible(html: str, alt: str) -> str:
+    """matplotlib's player with a text alternative on its frame and a name on its slider."""
+    import html as h
+
+    return (html.replace('<img id="_anim_img', f'<img alt="{h.escape(alt)}" id="_anim_img', 1)
+            .replace('<input id="_anim_slider', '<input aria-label="frame" id="_anim_slider', 1))
 
 
 def ffmpeg_available() -> bool:

@@ -26,14 +26,15 @@ def error_curve_svg(errors: ArrayLike, tol: float | None = None, unit: str = "m"
     pw, ph = width - L - R, height - T - B
     out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" '
            f'viewBox="0 0 {width} {height}" style="max-width:100%;height:auto" '
-           'font-family="sans-serif" font-size="10">',
+           'font-family="sans-serif" font-size="10" role="img" '
+           'aria-label="error of the last solve against the iteration, log scale">',
            f'<text x="{L + pw / 2:.1f}" y="14" text-anchor="middle" font-size="11">{html.escape(title)}</text>',
            f'<rect x="{L}" y="{T}" width="{pw}" height="{ph}" fill="white" stroke="#444" stroke-width="0.8"/>']
     ylab = html.escape(f"error |t - x| ({unit})")
     out.append(f'<text transform="translate(12,{T + ph / 2:.1f}) rotate(-90)" text-anchor="middle">{ylab}</text>')
     out.append(f'<text x="{L + pw / 2:.1f}" y="{height - 4}" text-anchor="middle">iteration k</text>')
     if len(e) == 0:
-        out.append(f'<text x="{L + pw / 2:.1f}" y="{T + ph / 2:.1f}" text-anchor="middle" fill="#777">'
+        out.append(f'<text x="{L + pw / 2:.1f}" y="{T + ph / 2:.1f}" text-anchor="middle" fill="#595959">'
                    "no solve yet</text></svg>")
         return "".join(out)
     vals = np.append(e, tol) if tol else e
@@ -58,7 +59,7 @@ def error_curve_svg(errors: ArrayLike, tol: float | None = None, unit: str = "m"
     if tol:
         y = py(tol)
         out.append(f'<line x1="{L}" x2="{L + pw}" y1="{y:.1f}" y2="{y:.1f}" stroke="#666" stroke-dasharray="3,3"/>')
-        out.append(f'<text x="{L + pw - 3}" y="{y - 3:.1f}" text-anchor="end" fill="#666">tol</text>')
+        out.append(f'<text x="{L + pw - 3}" y="{y - 3:.1f}" text-anchor="end" fill="#595959">tol</text>')
     if len(e) > 1:
         pts = " ".join(f"{px(k):.1f},{py(v):.1f}" for k, v in enumerate(e))
     else:

@@ -12,7 +12,6 @@ import ipywidgets as W
 import numpy as np
 import traitlets
 
-from ..ik.rules import METHODS
 from .reach_state import ReachState
 
 __all__ = ["Controls", "layout", "make_controls"]
@@ -92,7 +91,7 @@ def make_controls(state: ReachState, unit: str, *, continuous: bool, browser: bo
     drop = W.Layout(width="auto", max_width="100%")
     start = W.Dropdown(options=names, value=state.chain.start, description="start bone", style=STYLE, layout=drop)
     end = W.Dropdown(options=names, value=state.chain.end, description="end bone", style=STYLE, layout=drop)
-    method = W.Dropdown(options=list(METHODS), value=state.settings.method, description="method", style=STYLE,
+    method = W.Dropdown(options=state.methods, value=state.settings.method, description="method", style=STYLE,
                         layout=drop)
     step, lam, tol, max_iter = _texts(state, unit)
     box = W.Layout(width="auto")

@@ -7,9 +7,8 @@ the readout says. Nothing in this module draws or imports ipywidgets.
 
 The solve of one change is :func:`ikteach.solve`,
 ``θ_{k+1} = θ_k + step · Δθ_k`` until ``|e_k| < tol`` (length units) or ``max_iter`` iterations
-(S. R. Buss, *Introduction to Inverse Kinematics…*, 2004). :meth:`ReachState.precompute` solves a
-grid of targets over the chain's reachable ball ``|t − p| ≤ R`` at once with
-:func:`ikteach.solve_batch`, for pages without a kernel.
+(S. R. Buss, *Introduction to Inverse Kinematics…*, 2004). A page without a kernel solves the same
+problem itself (``static/ik.js``; see :mod:`ikteach.viz.page_link`).
 """
 
 from __future__ import annotations
@@ -17,15 +16,15 @@ from __future__ import annotations
 import dataclasses
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..analysis.targets import reachable_target
 from ..errors import IKTeachError, ParameterError, TargetError
-from ..ik.batch import solve_batch
 from ..ik.result import IKResult
 from ..ik.rules import METHODS
 from ..ik.solve import solve
@@ -33,7 +32,7 @@ from ..kinematics.chain import Chain, default_chain_bones
 from ..kinematics.fk import forward_kinematics
 from ..model.skeleton import Pose, Skeleton
 
-__all__ = ["GridSolves", "ReachSettings", "ReachState", "fmt_number", "joint_points"]
+__all__ = ["ReachSettings", "ReachState", "fmt_number", "joint_points", "rule_name"]
 
 Array = NDArray[np.float64]
 ParamKey = Literal["method", "step", "lam", "tol", "max_iter"]
@@ -48,6 +47,11 @@ def fmt_number(v: float) -> str:
     if v == int(v) and abs(v) < 1e15:
         return str(int(v))
     return f"{v:.4g}"
+
+
+def rule_name(method: str | Callable[..., Any]) -> str:
+    """A method's name in the panel: the name itself, or a Python rule's ``__name__``."""
+    return method if isinstance(method, str) else str(getattr(method, "__name__", "rule"))
 
 
 def joint_points(sk: Skeleton, theta: ArrayLike) -> Array:
@@ -79,27 +83,6 @@ class ReachSettings:
     limits: bool = False
 
 
-@dataclass(frozen=True)
-class GridSolves:
-    """Solutions precomputed for a page without a kernel: ``targets`` ``(N, 3)`` on an ``n × n × n``
-    grid over the reachable ball, ``points`` ``(N, 1 + bones, 3)`` the solved poses as
-    :func:`joint_points`, ``iterations``, ``error`` and ``reason`` per target, the batch ``method``."""
-
-    n: int
-    targets: Array
-    points: Array
-    iterations: NDArray[np.int64]
-    error: Array
-    reason: tuple[str, ...]
-    method: str
-    seconds: float = 0.0
-
-    def nearest(self, t: ArrayLike) -> int:
-        """Index of the grid target nearest to ``t`` (what the static view snaps to)."""
-        d = np.linalg.norm(self.targets - np.asarray(t, dtype=float).reshape(1, 3), axis=1)
-        return int(np.argmin(d))
-
-
 @dataclass
 class ReachState:
     """What a reach panel shows and solves, without any widget.
@@ -117,6 +100,7 @@ class ReachState:
     box: tuple[Array, Array]
     size: float
     solve_kw: dict[str, object] = field(default_factory=dict)
+    rule: Callable[..., Any] | None = None
     pose: Pose = field(init=False)
     result: IKResult | None = field(default=None, init=False)
     messages: dict[str, str] = field(default_factory=dict, init=False)
@@ -129,12 +113,15 @@ class ReachState:
     # -- construction ---------------------------------------------------------------------------
     @classmethod
     def build(cls, sk: Skeleton, pose: Pose | ArrayLike | None = None, start: str | None = "lowerback",
-              end: str | None = "rfingers", method: str = "dls", *, target: ArrayLike | None = None,
+              end: str | None = "rfingers", method: str | Callable[..., Any] = "dls", *,
+              target: ArrayLike | None = None,
               step: float = 1.0, lam: float = 0.1, tol: float = 1e-3, max_iter: int = 100,
               warm_start: bool = False, solve_kw: dict[str, object] | None = None) -> ReachState:
         """A state on ``sk`` at ``pose``; ``start``/``end`` fall back to :func:`default_chain_bones`;
         ``target`` defaults to a reachable point near the end bone. The target box holds the
-        skeleton, the chain's reach around its first pivot and the target, padded by 10 %."""
+        skeleton, the chain's reach around its first pivot and the target, padded by 10 %.
+        ``method`` may be a Python function ``rule(J, e, **params)`` (:func:`ikteach.solve`): then
+        its name is one more method the panel offers."""
         th = np.zeros(sk.n_dof) if pose is None else (pose.theta if isinstance(pose, Pose)
                                                       else np.asarray(pose, dtype=float))
         pose0 = Pose(sk, np.array(th, dtype=float))
@@ -153,14 +140,25 @@ class ReachState:
         limits = bool(kw.pop("limits", False))
         # 12 significant digits: 0.1 * R shows as 0.123, not 0.12300000000000001 (a change below 1e-12)
         step, lam, tol = (float(f"{float(v):.12g}") for v in (step, lam, tol))
-        settings = ReachSettings(method, step, lam, tol, int(max_iter), warm_start, limits)
-        return cls(sk, pose0, chain, np.array(t0, dtype=float), settings, (blo, bhi), size, kw)
+        rule = method if callable(method) else None
+        settings = ReachSettings(rule_name(method), step, lam, tol, int(max_iter), warm_start, limits)
+        return cls(sk, pose0, chain, np.array(t0, dtype=float), settings, (blo, bhi), size, kw, rule)
+
+    @property
+    def methods(self) -> list[str]:
+        """The methods the panel offers: :data:`ikteach.METHODS`, and the Python rule's name."""
+        return [*METHODS, *([rule_name(self.rule)] if self.rule is not None else [])]
+
+    def method_arg(self) -> str | Callable[..., Any]:
+        """What :func:`ikteach.solve` gets as ``method``: the name, or the Python rule itself."""
+        m = self.settings.method
+        return self.rule if self.rule is not None and m == rule_name(self.rule) else m
 
     # -- validation -----------------------------------------------------------------------------
     def check(self, key: ParamKey, v: object) -> str | float | int:
         """``v`` as the setting ``key`` takes it, or a :class:`ParameterError` with the message to show."""
         if key == "method":
-            if v not in METHODS:
+            if v not in self.methods:
                 raise ParameterError(f"unknown method {v!r}")
             return str(v)
         try:
@@ -260,7 +258,7 @@ class ReachState:
         start = self.pose0 if from_start else self.pose
         t0 = time.perf_counter()
         try:
-            res = solve(self.sk, start, self.target, chain=self.chain, method=g.method, step=g.step, tol=g.tol,
+            res = solve(self.sk, start, self.target, chain=self.chain, method=self.method_arg(), step=g.step, tol=g.tol,
                         max_iter=g.max_iter if max_iter is None else max_iter, lam=g.lam,
                         record_poses=True, limits=g.limits, **self.solve_kw)  # type: ignore[arg-type]
         except (IKTeachError, ValueError, np.linalg.LinAlgError) as exc:
@@ -299,25 +297,6 @@ class ReachState:
             return []
         return [("iterations", str(res.iterations)), ("error", fmt_number(res.error)), ("reason", str(res.reason)),
                 ("method", res.method), ("time", f"{self.last_solve_ms:.1f} ms")]
-
-    # -- precomputed solves ---------------------------------------------------------------------
-    def precompute(self, n: int = 9, method: str = "lm", max_iter: int = 200) -> GridSolves:
-        """Solve an ``n × n × n`` grid of targets over the box, kept where ``|t − p| ≤ R`` (the chain's
-        reachable ball around its first pivot ``p``), from the start pose with :func:`ikteach.solve_batch`."""
-        if not 2 <= int(n) <= 25:
-            raise ParameterError(f"the grid needs 2 to 25 points per axis, got {n!r}")
-        lo, hi = self.box
-        pivot = forward_kinematics(self.sk, self.pose0).start_of(self.chain.first_pivot)
-        axes = [np.linspace(max(lo[k], pivot[k] - self.chain.reach), min(hi[k], pivot[k] + self.chain.reach), n)
-                for k in range(3)]
-        grid = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
-        T = grid[np.linalg.norm(grid - pivot, axis=1) <= self.chain.reach * (1 + 1e-9)]
-        g = self.settings
-        tol = min(g.tol, 1e-3 * self.size)
-        br = solve_batch(self.sk, self.pose0, T, chain=self.chain, method=method, tol=tol, max_iter=max_iter,
-                         limits=g.limits)
-        return GridSolves(int(n), T, joint_points(self.sk, br.full_theta()), br.iterations, br.error,
-                          tuple(str(r) for r in br.reason), method, br.seconds)
 
 
 def _replace(s: ReachSettings, key: ParamKey, v: str | float | int) -> ReachSettings:

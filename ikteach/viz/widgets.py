@@ -5,11 +5,15 @@ settings, the last :class:`ikteach.IKResult`); this module adds the controls (ip
 two views:
 
 * ``view="browser"`` (the default): :class:`~ikteach.viz.skeleton_view.SkeletonView`, drawn by the
-  browser with three.js. The kernel sends bone end points, never images; orbit, zoom and pan stay
-  in the browser; the red target ball can be dragged in 3D. Target moves (sliders, the ball) are
-  coalesced in the page: at most one solve request is in flight, newer targets replace the pending
-  one, and the kernel drops a request older than the last it answered. Without a kernel (a static
-  HTML page) the view snaps to solves precomputed on a grid (:meth:`ReachState.precompute`).
+  browser with three.js, **solved in the page** by ``static/ik.js`` (the course's solver in
+  JavaScript, pinned to :func:`ikteach.solve`): every target move (sliders, the red ball dragged in
+  3D, the arrow keys) and every settings change is solved and drawn there, once per animation
+  frame, with or without a kernel (the static site, ``ikteach app``). With a kernel the kernel
+  repeats each page solve (the request carries target, start pose and settings; at most one in
+  flight, the newest pending) and the page compares the two poses; code in a cell and the buttons
+  solve in the kernel, and the page draws that. A rule only Python has (a Python function as
+  ``method``, your own ``jacobian=``) is solved by the kernel on every move, and the panel says so
+  (:mod:`ikteach.viz.page_link`).
 * ``view="matplotlib"``: the :class:`~ikteach.viz.reach_mpl.MatplotlibView` fallback (an ipympl
   canvas or PNG images), also the way to make figures, GIF and MP4 of the same state. It is chosen
   when ``live`` is given or the ipympl backend is active (``%matplotlib widget``).
@@ -25,7 +29,7 @@ object: setting a control's ``value`` in Python runs the same callback; ``set_ta
 from __future__ import annotations
 
 import html
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from typing import Any, Literal
 
@@ -59,9 +63,20 @@ def _choose_view(view: ViewName | None, live: bool | None) -> ViewName:
     return view
 
 
-def _from_frontend(w: W.Widget, name: str = "value") -> bool:
-    """The change now being notified came from the page (ipywidgets holds ``_property_lock`` then)."""
-    return name in getattr(w, "_property_lock", {})
+def _put(w: W.Widget, value: str) -> None:
+    """Set an HTML widget's value, and send it even when the kernel holds it already (a page that
+    solves writes these widgets itself, so the page may show another value)."""
+    if w.value == value:
+        w.send_state("value")
+    else:
+        w.value = value
+
+
+def _from_frontend(w: W.Widget, names: tuple[str, ...] = ("value",)) -> bool:
+    """The change now being notified came from the page (ipywidgets holds ``_property_lock`` then;
+    a dropdown's page sends its ``index``)."""
+    lock = getattr(w, "_property_lock", {})
+    return any(n in lock for n in names)
 
 
 class ReachPanel:
@@ -74,7 +89,8 @@ class ReachPanel:
     start, end
         Chain bones; when the skeleton has no such bones, :func:`default_chain_bones` picks them.
     method
-        A name in :data:`ikteach.METHODS` (every rule in :data:`ikteach.SOLVERS`, and ``ccd``).
+        A name in :data:`ikteach.METHODS` (every rule in :data:`ikteach.SOLVERS`, and ``ccd``), or a
+        Python function ``rule(J, e, **params)`` (then the kernel solves, also in the browser view).
     target
         Initial target (skeleton units); default a reachable point near the end bone.
     step, lam, tol, max_iter
@@ -91,18 +107,17 @@ class ReachPanel:
         compare mode). Default ``False`` in the browser view, ``True`` in the matplotlib view.
     figsize, dpi
         Size of the matplotlib view; the browser view is ``figsize[0] · dpi`` pixels wide at most.
-    precompute
-        Browser view: grid points per axis of the solves a page without a kernel shows (``0``: none).
     solve_kw
         More keyword arguments for :func:`ikteach.solve` (``limits=True``, ``clamp_angle=…``).
     """
 
     def __init__(self, sk: Skeleton, pose: Pose | ArrayLike | None = None, start: str | None = "lowerback",
-                 end: str | None = "rfingers", method: str = "dls", *, target: ArrayLike | None = None,
+                 end: str | None = "rfingers", method: str | Callable[..., Any] = "dls", *,
+                 target: ArrayLike | None = None,
                  step: float = 1.0, lam: float = 0.1, tol: float = 1e-3, max_iter: int = 100,
                  view: ViewName | None = None, live: bool | None = None, warm_start: bool | None = None,
                  figsize: tuple[float, float] = (5.0, 4.6), dpi: float = 80, names: bool = False,
-                 precompute: int = 9, **solve_kw: object) -> None:
+                 **solve_kw: object) -> None:
         self.view_name = _choose_view(view, live)
         browser = self.view_name == "browser"
         self.state = ReachState.build(sk, pose, start, end, method, target=target, step=step, lam=lam, tol=tol,
@@ -119,7 +134,7 @@ class ReachPanel:
         self._make_controls()
         self.mpl: MatplotlibView | None = None
         if browser:
-            self._make_browser_view(int(figsize[0] * dpi), precompute)
+            self._make_browser_view(int(figsize[0] * dpi))
         else:
             self.mpl = MatplotlibView(self.state, self.live, figsize, dpi, names)
             assert self.mpl.widget is not None
@@ -225,19 +240,40 @@ class ReachPanel:
         }
         self._parts = c
 
-    def _make_browser_view(self, width: int, precompute: int) -> None:
+    def _make_browser_view(self, width: int) -> None:
+        from .page_link import PAGE_OPTIONS
         from .skeleton_view import SkeletonView
 
+        c = self._parts
+        controls = {"method": c.method, "step": c.step, "lam": c.lam, "tol": c.tol, "max_iter": c.max_iter,
+                    "warm_start": c.warm, "limits": c.limits, "solve": c.buttons[0], "iterate": c.buttons[1],
+                    "reset": c.buttons[2], "play": c.buttons[3], "player": c.player, "frame": c.frame,
+                    "readout": c.readout, "message": c.message, "curve": c.error_curve}
+        extra = {k: v for k, v in self.state.solve_kw.items() if k in PAGE_OPTIONS and not callable(v)}
         v = SkeletonView(self.sk, self.state.chain, self.state.box, width=width, same_within=0.5 * self.x.step,
-                         sliders=[self.x, self.y, self.z])
+                         sliders=[self.x, self.y, self.z], controls=controls, unit=self.unit, solve_extra=extra,
+                         theta0=[float(a) for a in self.state.pose0.theta])
         W.jslink((self.frame_w, "value"), (v, "frame"))
         v.on_msg(self._on_view_msg)
         self._last_seq = 0
         self.view = v
         self.browser_view = v
-        if precompute:
-            self.grid = self.state.precompute(int(precompute))
-            v.set_grid(self.grid)
+        self._set_page_model()
+
+    def _set_page_model(self) -> None:
+        """The chain the page solves on (``ikteach.page_model``) and whether it can (``page_solve``)."""
+        from .page_link import why_kernel
+        from .page_model import page_model
+
+        v = self.browser_view
+        with v.hold_sync():
+            v.chain_model = page_model(self.state.chain, self.state.pose0)
+            v.page_solve = why_kernel(self.state.method_arg(), self.state.solve_kw)
+
+    @property
+    def page_solves(self) -> bool:
+        """The browser view solves in the page (ik.js), the kernel repeating each page solve."""
+        return self.mpl is None and not self.browser_view.page_solve
 
     def _wire(self) -> None:
         for w in (self.x, self.y, self.z):
@@ -246,7 +282,7 @@ class ReachPanel:
         self.end_w.observe(self._on_chain, names="value")
         for key in PARAM_KEYS:
             self.controls[key].observe(lambda ch, key=key: self._on_param(key, ch["new"]), names="value")
-        self.warm_w.observe(lambda ch: self.state.set_option(warm_start=ch["new"]), names="value")
+        self.warm_w.observe(lambda ch: self.state.set_option(warm_start=ch["new"]), names="value")  # no solve
         self.limits_w.observe(self._on_limits, names="value")
         self.jac_w.observe(lambda ch: self._show_pose(), names="value")
         self.ell_w.observe(lambda ch: self._show_pose(), names="value")
@@ -270,9 +306,10 @@ class ReachPanel:
     # -- drawing --------------------------------------------------------------------------------
     def _show_errors(self, errs: NDArray[np.float64], k: int | None = None) -> None:
         self.errors = np.asarray(errs, dtype=float)
-        self.error_curve.value = error_curve_svg(self.errors, self.state.settings.tol, self.unit, marker=k)
+        _put(self.error_curve, error_curve_svg(self.errors, self.state.settings.tol, self.unit, marker=k))
 
-    def _show_pose(self, theta: ArrayLike | None = None, ack: int | None = None, new_gen: bool = False) -> None:
+    def _show_pose(self, theta: ArrayLike | None = None, ack: int | None = None, new_gen: bool = False,
+                   by: str = "kernel", answer: dict[str, Any] | None = None) -> None:
         """Show ``theta`` (default the state's pose) with the target, in whichever view."""
         self._shown = np.array(self.state.pose.theta if theta is None else theta, dtype=float)
         if self.mpl is not None:
@@ -283,7 +320,7 @@ class ReachPanel:
         J = jacobian(self.sk, self._shown, self.state.chain) if want_j else None
         with v.hold_sync():
             v.show_jac, v.show_ell = bool(self.jac_w.value), bool(self.ell_w.value)
-            v.show(self._shown, self.state.target, ack=ack, J=J, new_gen=new_gen)
+            v.show(self._shown, self.state.target, ack=ack, J=J, new_gen=new_gen, by=by, answer=answer)
 
     def render(self) -> NDArray[np.uint8]:
         """Draw the skeleton with Agg now and return its pixels ``(h, w, 4)`` (for tests and figures)."""
@@ -303,17 +340,20 @@ class ReachPanel:
         else:
             self.message.value = ""
 
-    def _write_readout(self, res: IKResult | None, note: str = "") -> None:
+    def _write_readout(self, res: IKResult | None, note: str = "", *, widget: bool = True) -> None:
+        """The readout of ``res`` (``readout_text``, and the widget unless ``widget=False``: the
+        page wrote its own for the solve the kernel repeated)."""
         parts = self.state.readout_parts() if res is not None else []
         if not parts:
             text = note or "move the target (sliders or the red ball) or press solve"
             self.readout_text = text
-            self.readout.value = f'<span class="ikteach-readout-text">{html.escape(text)}</span>'
-            return
-        self.readout_text = " | ".join(f"{k}: {v}" for k, v in parts) + (f" | {note}" if note else "")
-        spans = " | ".join(f'{k}: <span class="ikteach-{k}">{html.escape(v)}</span>' for k, v in parts)
-        self.readout.value = (f'<span class="ikteach-readout-text">{spans}'
-                              f'{" | " + html.escape(note) if note else ""}</span>')
+            value = f'<span class="ikteach-readout-text">{html.escape(text)}</span>'
+        else:
+            self.readout_text = " | ".join(f"{k}: {v}" for k, v in parts) + (f" | {note}" if note else "")
+            spans = " | ".join(f'{k}: <span class="ikteach-{k}">{html.escape(v)}</span>' for k, v in parts)
+            value = f'<span class="ikteach-readout-text">{spans}{" | " + html.escape(note) if note else ""}</span>'
+        if widget:
+            _put(self.readout, value)
 
     @contextmanager
     def _hold(self) -> Iterator[None]:
@@ -335,13 +375,21 @@ class ReachPanel:
         self._show_messages()
 
     def _on_view_msg(self, _w: Any, content: dict[str, Any], _buffers: Any) -> None:
-        """A solve request of the browser view: ``{"type": "target", "seq": n, "t": [x, y, z]}``."""
-        if not isinstance(content, dict) or content.get("type") != "target":
+        """A request of the browser view: ``{"type": "solve", …}`` (repeat the page's solve, see
+        :mod:`ikteach.viz.page_link`) or ``{"type": "target", "seq": n, "t": [x, y, z]}`` (the
+        kernel solves: a rule the page has not got)."""
+        if not isinstance(content, dict) or content.get("type") not in ("target", "solve"):
             return
-        seq = int(content.get("seq", 0))
+        try:
+            seq = int(content.get("seq", 0))
+        except (TypeError, ValueError):
+            return
         if seq <= self._last_seq:
             return  # older than one already answered: drop it
         self._last_seq = seq
+        if content["type"] == "solve":
+            self._on_page_solve(seq, content)
+            return
         t = content.get("t") or []
         if self.browser_view.is_stale(content) or self.state.same_target(t, self._half_step) \
                 or not self.state.set_target(t):
@@ -350,17 +398,69 @@ class ReachPanel:
             return
         self._solve(ack=seq)
 
+    def _answer(self, seq: int, message: str) -> None:
+        """Acknowledge page request ``seq`` without a pose (stale, or rejected: ``message``)."""
+        v = self.browser_view
+        with v.hold_sync():
+            v.answer = {"seq": seq, "message": message}
+            v.ack = seq
+
+    def _on_page_solve(self, seq: int, content: dict[str, Any]) -> None:
+        """Repeat a page's solve with :func:`ikteach.solve`: same target, start pose and settings."""
+        from ..errors import ParameterError, TargetError
+        from .page_link import parse_request
+
+        try:
+            req = parse_request(content, self.sk.n_dof)
+        except (ParameterError, TargetError) as exc:
+            self._set_message("page", str(exc))
+            self._answer(seq, str(exc))
+            return
+        if self.browser_view.is_stale(content):
+            self._answer(seq, "code in a cell moved the target since the page asked")
+            return
+        s = req.settings
+        ok = all(self.state.set_param(key, s[key]) for key in PARAM_KEYS if key in s)
+        self.state.set_option(warm_start=bool(s.get("warm_start", self.state.settings.warm_start)),
+                              limits=bool(s.get("limits", self.state.settings.limits)))
+        if not ok or not self.state.set_target(req.t):
+            self._show_messages()
+            self._answer(seq, self.state.message_text)
+            return
+        self.state.pose = Pose(self.sk, req.theta0)
+        res = self.state.solve(req.max_iter)
+        self._show_messages()
+        if res is None:
+            self._answer(seq, self.state.message_text)
+            return
+        answer = {"seq": seq, "theta": [float(a) for a in res.pose.theta], "reason": str(res.reason),
+                  "iterations": int(res.iterations), "error": float(res.error), "ms": self.state.last_solve_ms}
+        # the page shows its own solve (newer than this one by now): the kernel keeps the numbers
+        self._show_pose(ack=seq, by="page", answer=answer)
+        self.errors = np.asarray(res.history.error, dtype=float)
+        n = len(res.history.error) - 1
+        self._set_frames(n, n)
+        self._write_readout(res, "", widget=False)
+
     def _on_param(self, key: ParamKey, value: Any) -> None:
         if self._quiet:
             return
         ok = self.state.set_param(key, value)
         self._show_messages()
+        if key == "method" and self.mpl is None:
+            self._set_page_model()  # the page may not have this rule, or have it again
+        if ok and self._page_does(key):
+            return  # the page solves this change and sends it as a request
         if ok:
             self._solve(from_start=not self.state.settings.warm_start)
 
+    def _page_does(self, key: str) -> bool:
+        """The change of control ``key`` now notified came from a page that solves it itself."""
+        return self.page_solves and _from_frontend(self.controls[key], ("value", "index"))
+
     def _on_limits(self, change: Any) -> None:
         self.state.set_option(limits=bool(change["new"]))
-        if not self._quiet:
+        if not self._quiet and not self._page_does("limits"):
             self._solve(from_start=not self.state.settings.warm_start)
 
     def _on_chain(self, change: Any) -> None:
@@ -371,6 +471,7 @@ class ReachPanel:
                 self.mpl.set_chain(self.state.chain)
             else:
                 self.browser_view.set_chain(self.state.chain)
+                self._set_page_model()
             self._solve()
         self._show_messages()
 
