@@ -108,6 +108,32 @@ def test_ten_visitors_at_once_each_get_the_panel_and_no_kernel(static_app: Serve
     assert children(static_app) == [] and static_app.proc.poll() is None, "the server is still one process"
 
 
+def test_every_visitor_solves_in_the_page(static_app: Server, browser: Any, shoot: Any) -> None:
+    """Ten visitors at once each press ArrowRight on target x: each page shows the readout that
+    ``ikteach.solve`` gives for the moved target (solved by ik.js there: the server has no kernel to
+    ask), and its view changes."""
+    from .test_app import panel_in_process
+
+    contexts, pages, logs = open_visitors(browser, static_app, VISITORS)
+    try:
+        expected = expected_after_key(panel_in_process())
+        px0 = [V.pixels(pg) for pg in pages]
+        for pg in pages:
+            handle = pg.locator(TARGET_X).first
+            handle.focus()
+            handle.press("ArrowRight")
+        for k, pg in enumerate(pages):
+            V.wait(lambda pg=pg, k=k: V.pixels(pg) != px0[k], 10, f"visitor {k}'s view to change")
+            V.wait(lambda pg=pg: (r := C.read_readout(pg)) and C.Readout.from_fields(r).matches(expected), 10,
+                   f"visitor {k}'s readout to show {expected} (solved in the page)")
+        shoot(pages[0], "app-static-solved", full_page=True)
+        assert children(static_app) == [], "the app started a process (a kernel?)"
+        check_clean(logs)
+    finally:
+        for ctx in contexts:
+            ctx.close()
+
+
 def test_the_page_says_what_went_wrong_without_a_state(static_app: Server, page: Any, tmp_path: Path) -> None:
     """A state that does not load gives a one-line message on the page, not a blank panel."""
     page.route("**/state.json", lambda route: route.fulfill(status=500, body="no"))
