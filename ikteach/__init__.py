@@ -6,7 +6,7 @@ humanoid), compute forward kinematics, build chains and Jacobians, and solve IK.
 
 from typing import TYPE_CHECKING, Any
 
-from .analysis.benchmark import BenchmarkRow, benchmark
+from .analysis.benchmark import BenchmarkRow, benchmark, distance_from_start
 from .analysis.columns import dof_axes, with_all_rotations
 from .analysis.conditioning import condition_number, manipulability, singular_values
 from .analysis.convergence import ConvergenceOrder, convergence_order
@@ -143,6 +143,7 @@ __all__ = [
     "course_setup",
     "damping_sweep",
     "default_paths",
+    "distance_from_start",
     "dof_axes",
     "effector_points",
     "extremities",

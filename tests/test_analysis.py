@@ -121,3 +121,21 @@ def test_with_all_rotations_keeps_fk_and_widens_the_chain():
     J3 = ikteach.jacobian(sk3, p3, ch3)
     real = [ch3.dof_names.index(n) for n in ch.dof_names]
     assert np.allclose(J3[:, real], ikteach.jacobian(cs.sk, cs.pose, ch), atol=1e-12)
+
+
+def test_benchmark_rows_say_how_far_the_solutions_lie_from_the_start(arm):
+    sk, ch = arm
+    start = np.array([0.1, 0.5])
+    T = random_reachable_targets(sk, np.zeros(2), ch, 12, seed=2)
+    rows = {r.method: r for r in benchmark(sk, start, ch, T, ["lm", "fabrik"], max_iter=500, tol=1e-8)}
+    for m, r in rows.items():  # the same numbers from the solves themselves
+        sols = [ikteach.solve(sk, start, t, chain=ch, method=m, max_iter=500, tol=1e-8) for t in T]
+        ok = [s for s in sols if s.success]
+        assert len(ok) == round(r.success_pct * len(T) / 100) > 0
+        dth = [np.linalg.norm(s.theta - start) for s in ok]
+        assert r.mean_dtheta == pytest.approx(np.mean(dth), rel=1e-6)
+        ends = [np.linalg.norm(ikteach.forward_kinematics(sk, s.pose).end_of(b)
+                               - ikteach.forward_kinematics(sk, start).end_of(b)) for s in ok for b in ch.bones]
+        assert r.mean_displacement == pytest.approx(np.mean(ends), rel=1e-6)
+    dth, disp = ikteach.distance_from_start(sk, start, ch, np.array([start, start + [0.3, -0.4]]))
+    assert dth[0] == 0 and disp[0] == 0 and dth[1] == pytest.approx(0.5)
