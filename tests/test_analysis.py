@@ -132,10 +132,11 @@ def test_benchmark_rows_say_how_far_the_solutions_lie_from_the_start(arm):
         sols = [ikteach.solve(sk, start, t, chain=ch, method=m, max_iter=500, tol=1e-8) for t in T]
         ok = [s for s in sols if s.success]
         assert len(ok) == round(r.success_pct * len(T) / 100) > 0
-        dth = [np.linalg.norm(s.theta - start) for s in ok]
+        dth = [np.linalg.norm(np.angle(np.exp(1j * (s.theta - start)))) for s in ok]  # each turn in (−π, π]
         assert r.mean_dtheta == pytest.approx(np.mean(dth), rel=1e-6)
         ends = [np.linalg.norm(ikteach.forward_kinematics(sk, s.pose).end_of(b)
                                - ikteach.forward_kinematics(sk, start).end_of(b)) for s in ok for b in ch.bones]
         assert r.mean_displacement == pytest.approx(np.mean(ends), rel=1e-6)
-    dth, disp = ikteach.distance_from_start(sk, start, ch, np.array([start, start + [0.3, -0.4]]))
+    dth, disp = ikteach.distance_from_start(sk, start, ch, np.array([start, start + [0.3, -0.4], start + 2 * np.pi]))
     assert dth[0] == 0 and disp[0] == 0 and dth[1] == pytest.approx(0.5)
+    assert dth[2] == pytest.approx(0, abs=1e-12) and disp[2] == pytest.approx(0, abs=1e-12)  # a full turn: no turn

@@ -62,7 +62,9 @@ def _run(sk: Skeleton, pose: Pose | ArrayLike, chain: Chain, T: Array, method: s
 
 def distance_from_start(sk: Skeleton, pose: Pose | ArrayLike, chain: Chain, Q: ArrayLike) -> tuple[Array, Array]:
     """How far each solved pose lies from the start pose ``pose``, for the chain DOF ``Q``
-    ``(N, n_dof)`` put into it: ``|Δθ| = |q − q_0|`` over the chain's rotation DOF (radians), and
+    ``(N, n_dof)`` put into it: ``|Δθ| = |wrap(q − q_0)|`` over the chain's rotation DOF (radians;
+    ``wrap`` takes each difference into ``[−π, π)``, since an Euler angle turned by a full turn gives
+    the same pose, and CCD's and FABRIK's exact per-axis turns can wind a joint round), and
     the joint displacement ``(1/B) Σ_b |x_b(q) − x_b(q_0)|``, the mean over the chain's ``B`` bones of
     how far each bone's end point moved (skeleton length units). Two measures of the "naturalness"
     the IK literature compares methods by (e.g. Aristidou & Lasenby 2011, §5): a solve that keeps
@@ -70,7 +72,8 @@ def distance_from_start(sk: Skeleton, pose: Pose | ArrayLike, chain: Chain, Q: A
     theta0 = np.asarray(theta_of(sk, pose, what="start pose"), dtype=float)
     Qa = np.asarray(Q, dtype=float).reshape(-1, chain.n_dof)
     rot = sk.dof_is_rot[chain.dof]
-    dtheta = np.linalg.norm((Qa - theta0[chain.dof])[:, rot], axis=1)
+    d = (Qa - theta0[chain.dof])[:, rot]
+    dtheta = np.linalg.norm((d + np.pi) % (2 * np.pi) - np.pi, axis=1)
     frames = np.repeat(theta0[None, :], len(Qa), axis=0)
     frames[:, chain.dof] = Qa
     fk, fk0 = forward_kinematics(sk, frames), forward_kinematics(sk, theta0)
