@@ -217,3 +217,23 @@ def test_deterministic() -> None:
 
 def test_fabrik_is_a_method_everywhere() -> None:
     assert "fabrik" in ik.METHODS and "fabrik" not in ik.SOLVERS
+
+
+def test_cli_and_panel_run_fabrik(capsys) -> None:
+    import json
+
+    from ikteach.cli import main
+    args = [str(data_path("asf/nycu_skeleton.asf")), "--amc", str(data_path("amc/nycu_IK.amc")), "--scale", "0.4",
+            "--start", "lowerback", "--end", "rfingers", "--target", "-0.0692501", "3.85358", "-1.63441"]
+    rc = main(["solve", *args, "--method", "fabrik", "--max-iter", "500", "--json"])
+    out = capsys.readouterr()
+    assert rc == 0, out.err
+    d = json.loads(out.out)
+    assert d["method"] == "fabrik" and d["reason"] == "converged" and d["error"] < 1e-3
+    sk, motion = ik.load_default()
+    pose = motion.pose(0)
+    e = ik.forward_kinematics(sk, pose).end_of("rfingers")
+    panel = ik.ReachPanel(sk, pose, start="lowerback", end="rfingers", target=e + [0.1, 0.1, 0.05], max_iter=200,
+                          live=False)
+    panel.method_w.value = "fabrik"
+    assert panel.result.method == "fabrik" and panel.result.success
