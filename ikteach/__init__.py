@@ -28,6 +28,7 @@ from .errors import (
     TargetError,
 )
 from .ik.batch import BatchResult, solve_batch
+from .ik.linesearch import Armijo
 from .ik.motion import (
     MotionIKResult,
     blend_weights,
@@ -37,11 +38,14 @@ from .ik.motion import (
     reach_in_motion,
     smoothstep,
 )
+from .ik.params import Param
+from .ik.registry import DEFAULT_METHOD, METHODS, REGISTRY, SOLVERS, Method, MethodSetting, method, register, unregister
 from .ik.result import IKResult
-from .ik.rules import METHODS, SOLVERS, SingularJacobianError, pinv_matrix
+from .ik.rules import SingularJacobianError, pinv_matrix
+from .ik.settings import Stepping
 from .ik.solve import solve
 from .ik.step_size import overshoot, path_length, predicted_iterations
-from .ik.stopping import REASONS, Reason
+from .ik.stopping import REASONS, Reason, Stop
 from .ik.trace import IKHistory
 from .io.amc import load_amc, save_amc
 from .io.asf import load_asf, save_asf
@@ -98,6 +102,7 @@ def __getattr__(name: str) -> Any:
 __version__ = "0.1.0"
 
 __all__ = [
+    "Armijo",
     "BatchResult",
     "BenchmarkRow",
     "Bone",
@@ -107,6 +112,7 @@ __all__ = [
     "ChainKinematics",
     "ConvergenceOrder",
     "CourseSetup",
+    "DEFAULT_METHOD",
     "DampingSweep",
     "FKResult",
     "FrameIndexError",
@@ -117,12 +123,16 @@ __all__ = [
     "IKTeachError",
     "InputError",
     "METHODS",
+    "Method",
+    "MethodSetting",
     "Motion",
     "MotionIKResult",
+    "Param",
     "ParameterError",
     "Pose",
     "PoseError",
     "REASONS",
+    "REGISTRY",
     "ReachPanel",
     "Reason",
     "Rx",
@@ -132,6 +142,8 @@ __all__ = [
     "SingularJacobianError",
     "Skeleton",
     "SkeletonArtist",
+    "Stepping",
+    "Stop",
     "TargetError",
     "TrackResult",
     "animate_motion",
@@ -159,6 +171,7 @@ __all__ = [
     "load_bvh",
     "load_default",
     "manipulability",
+    "method",
     "new_figure",
     "numerical_jacobian",
     "overshoot",
@@ -174,6 +187,7 @@ __all__ = [
     "predicted_iterations",
     "random_reachable_targets",
     "reach_in_motion",
+    "register",
     "save_amc",
     "save_animation",
     "save_asf",
@@ -187,5 +201,6 @@ __all__ = [
     "to_html",
     "track",
     "tree_path",
+    "unregister",
     "with_all_rotations",
 ]

@@ -5,7 +5,7 @@ Subcommands::
     ikteach info [FILE] [--amc AMC] [--scale S] [--json]
     ikteach fk [ASF [AMC] | BVH] [--frame N] [--scale S] [--json | --csv]
     ikteach solve [ASF | BVH] [--amc AMC --frame N] [--scale S] --start B --end B --target X Y Z
-                  [--method M --step S --tol T --max-iter N --lam L --limits] [--json]
+                  [--method M --step S --tol T --max-iter N --lam L --param K=V --limits] [--json]
     ikteach course [FOLDER] [--asf ASF [--amc AMC]] [--scale S] [--force]
 
 With no file, the bundled humanoid and its motion are used. ``--json`` prints exactly one JSON
@@ -162,22 +162,47 @@ def _add_start_args(p: argparse.ArgumentParser) -> None:
     _add_load_args(p)
 
 
-def _add_solver_args(p: argparse.ArgumentParser) -> None:
-    """The IK settings shared by ``solve`` and ``reach``."""
-    from .ik.rules import METHODS
+def _methods_help() -> str:
+    from .ik.registry import DEFAULT_METHOD, REGISTRY
 
-    p.add_argument("--method", default="dls", choices=list(METHODS), metavar="M",
-                   help=f"IK method, one of: {', '.join(METHODS)} (default dls)")
-    p.add_argument("--step", type=float, default=1.0, help="θ ← θ + step·Δθ (default 1)")
+    parts = [f"{m.name}" + (f" ({', '.join(m.param_names)})" if m.params else "") for m in REGISTRY.values()]
+    return f"IK method, one of: {'; '.join(parts)} (default {DEFAULT_METHOD})"
+
+
+def _add_solver_args(p: argparse.ArgumentParser) -> None:
+    """The IK settings shared by ``solve`` and ``reach`` (the methods and their parameters come
+    from the registry, :data:`ikteach.REGISTRY`)."""
+    from .ik.registry import DEFAULT_METHOD, METHODS
+
+    p.add_argument("--method", default=DEFAULT_METHOD, choices=list(METHODS), metavar="M", help=_methods_help())
+    p.add_argument("--step", type=float, default=1.0, help="θ ← θ + step·Δθ (default 1; Jacobian methods)")
     p.add_argument("--tol", type=float, default=1e-3, help="stop when |e| < tol, length units (default 1e-3)")
     p.add_argument("--max-iter", type=int, default=200, help="at most this many iterations (default 200)")
-    p.add_argument("--lam", type=float, default=None, help="damping λ for dls / dls_svd / lm_chan")
+    p.add_argument("--lam", type=float, default=None, help="damping λ of dls / dls_svd, length units (default 0.1)")
+    p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                   help="a parameter of the method (e.g. wbar=0.01 for lm, mu=2 for lm_chan); repeatable")
     p.add_argument("--limits", action="store_true", help="keep every angle inside the ASF limits")
 
 
+def _params(items: Sequence[str]) -> dict[str, float]:
+    out = {}
+    for item in items:
+        name, eq, value = item.partition("=")
+        try:
+            out[name.strip()] = float(value)
+        except ValueError:
+            raise InputError(f"--param wants NAME=VALUE with a number, got {item!r}") from None
+        if not eq or not name.strip():
+            raise InputError(f"--param wants NAME=VALUE, got {item!r}")
+    return out
+
+
 def _solver_kw(args: argparse.Namespace) -> dict[str, Any]:
-    return {"method": args.method, "step": args.step, "tol": args.tol, "max_iter": args.max_iter,
-            "lam": args.lam, "limits": args.limits}
+    kw: dict[str, Any] = {"method": args.method, "step": args.step, "tol": args.tol, "max_iter": args.max_iter,
+                          "limits": args.limits, **_params(args.param)}
+    if args.lam is not None:
+        kw["lam"] = args.lam
+    return kw
 
 
 def _args_info(p: argparse.ArgumentParser) -> None:
@@ -435,7 +460,7 @@ def _cmd_solve(args: argparse.Namespace) -> int:
             "chain": {"start": chain.start, "end": chain.end, "bones": list(chain.bones), "n_dof": chain.n_dof,
                       "reach": chain.reach},
             "method": res.method, "step": args.step, "tol": args.tol, "max_iter": args.max_iter,
-            "lam": args.lam, "limits": args.limits,
+            "lam": args.lam, "params": _params(args.param), "limits": args.limits,
             "success": bool(res.success), "reason": res.reason, "message": res.message,
             "iterations": int(res.iterations), "error": float(res.error),
             "target": _vec(res.target[0]), "end_point": _vec(end),

@@ -69,7 +69,7 @@ def test_batch_limits_and_inputs(arm) -> None:
     sk = ik.serial_chain([0.18, 0.30, 0.25, 0.08], dofs=[("rx", "ry", "rz")] * 4, limits=lim)
     ch = ik.Chain(sk, end="link4")
     T = fk_targets(sk, ch, 200, seed=3)
-    res = ik.solve_batch(sk, None, T, ch, limits=True)
+    res = ik.solve_batch(sk, None, T, ch, method="lm", limits=True)
     assert np.all(res.theta >= ch.lower) and np.all(res.theta <= ch.upper)
     assert set(res.reason) <= {"limits", "converged", "max_iter", "stalled"} and "limits" in set(res.reason)
     bad = T.copy()
@@ -91,5 +91,5 @@ def test_batch_on_the_bundled_skeleton() -> None:
     kin = ChainKinematics(ch, pose.theta)
     Q = pose.theta[ch.dof] + np.random.default_rng(4).uniform(-0.6, 0.6, (300, ch.n_dof))
     T = kin.evaluate_many(Q, jac=False)[0][:, 0]
-    res = ik.solve_batch(sk, pose, T, ch, tol=1e-4 * ch.reach)
+    res = ik.solve_batch(sk, pose, T, ch, method="lm", tol=1e-4 * ch.reach)
     assert res.success_rate >= 0.99

@@ -55,7 +55,8 @@ def test_reach_in_motion_reaches_and_leaves_the_rest_alone():
     pivot = fk.start_of(ch.first_pivot)
     goal = pivot + 0.6 * ch.reach * np.array([0.0, 0.3, 1.0]) / np.linalg.norm([0.0, 0.3, 1.0])
     tol = 1e-4 * ch.reach
-    res = MI.reach_in_motion(sk, motion, ch, goal, start=10, stop=n - 10, ramp=8, tol=tol, max_iter=100)
+    res = MI.reach_in_motion(sk, motion, ch, goal, start=10, stop=n - 10, ramp=8, tol=tol, max_iter=100,
+                             method="lm")
     full = MI.frames_where(res.weights)
     assert len(full) > 0 and res.goal_error.shape == (len(full),)
     assert res.goal_error.max() < tol
@@ -73,5 +74,5 @@ def test_reach_in_motion_goal_as_function():
     motion = MI.hold_motion(cs.pose, 20)
     x0 = ikteach.forward_kinematics(cs.sk, cs.pose).end_of(ch.end)
     res = MI.reach_in_motion(cs.sk, motion, ch, lambda f: x0 + [0.0, 0.01 * ch.reach, 0.0], start=2, stop=18, ramp=4,
-                             tol=1e-5 * ch.reach)
+                             tol=1e-5 * ch.reach, method="lm")
     assert res.goal_error.max() < 1e-5 * ch.reach

@@ -133,9 +133,9 @@ def test_lm_forms(name, J, e) -> None:
     for lam in (0.1, 1.0):
         chan = J.T @ np.linalg.inv(J @ J.T + lam * E * np.eye(m)) @ e
         if name.startswith("full") or name == "two_effectors":
-            np.testing.assert_allclose(S.lm_chan(J, e, lam=lam), chan, atol=1e-9)
+            np.testing.assert_allclose(S.lm_chan(J, e, mu=lam), chan, atol=1e-9)
         else:  # rank-deficient: the damped matrix is still invertible because E > 0
-            np.testing.assert_allclose(S.lm_chan(J, e, lam=lam), chan, atol=1e-7)
+            np.testing.assert_allclose(S.lm_chan(J, e, mu=lam), chan, atol=1e-7)
 
 
 @pytest.mark.parametrize(("name", "J", "e"), CASES, ids=IDS)

@@ -50,9 +50,10 @@ def test_after_step_on_arrays_equals_after_step_on_floats(rule, limits, it) -> N
     many = rule.after_step_many(c["err"], it, c["ago"], c["gap"], c["beyond"], c["since"], c["moved"], c["q"],
                                 held, c["err0"])
     for i in range(len(many)):
-        one = rule.after_step(float(c["err"][i]), it, float(c["ago"][i]), float(c["gap"][i]), bool(c["beyond"][i]),
-                              int(c["since"][i]), float(c["moved"][i]), c["q"][i].tolist(),
-                              (lo.tolist(), hi.tolist()) if limits else None, float(c["err0"][i]))
+        start = S.Start(float(c["gap"][i]), bool(c["beyond"][i]), (lo.tolist(), hi.tolist()) if limits else None,
+                        float(c["err0"][i]))
+        one = rule.after_step(float(c["err"][i]), float(c["moved"][i]), c["q"][i].tolist(),
+                              S.Progress(it, float(c["ago"][i]), int(c["since"][i])), start)
         assert (one or S.GO_ON) == many[i], (i, {k: v[i] for k, v in c.items()})
     # every reason of the table occurs among the cases, so each branch was compared
     want = {"numerical", "converged", "unreachable", "diverged", "stalled"} | ({"limits"} if limits else set())

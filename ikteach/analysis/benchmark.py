@@ -15,7 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..ik.batch import BATCH_METHODS, BatchResult, solve_batch
+from ..ik.batch import BatchResult, solve_batch
+from ..ik.registry import REGISTRY
 from ..ik.result import IKResult
 from ..ik.solve import solve
 from ..kinematics.chain import Chain
@@ -88,7 +89,7 @@ def benchmark(sk: Skeleton, pose: Pose | ArrayLike, chain: Chain, targets: Array
 
     ``sample``: method → how many of the targets to use (the first ones) for slow methods; the
     row's ``n`` says how many were solved. Methods that :func:`ikteach.solve_batch` vectorises
-    (``lm``, ``lm_chan``, ``dls``) use it when ``use_batch``; the others loop over :func:`solve`.
+    (the damped ones: ``lm``, ``lm_chan``, ``dls``) use it when ``use_batch``; the others loop over :func:`solve`.
     Solver parameters (``lam``, ``wbar``, …) that only some methods take go in ``params``:
     method → dict. Time per solve is wall time divided by the number of targets (it does not
     include :func:`distance_from_start`, computed afterwards for the successful solves).
@@ -98,7 +99,7 @@ def benchmark(sk: Skeleton, pose: Pose | ArrayLike, chain: Chain, targets: Array
     for m in methods:
         n = min(len(T), (sample or {}).get(m, len(T)))
         t0 = time.perf_counter()
-        succ, iters, Q = _run(sk, pose, chain, T[:n], m, use_batch and m in BATCH_METHODS,
+        succ, iters, Q = _run(sk, pose, chain, T[:n], m, use_batch and REGISTRY[m].damped,
                               {**solve_kw, **(params or {}).get(m, {})})
         dt = time.perf_counter() - t0
         dth, disp = distance_from_start(sk, pose, chain, Q[succ])

@@ -4,7 +4,7 @@ For every target ``n`` (one row of ``targets``) the same iteration as :func:`ikt
 
     e_n  = t_n − x(θ_n)
     Δθ_n = J_nᵀ (J_n J_nᵀ + d_n I)⁻¹ e_n,   d_n = ½|e_n|² + w̄  (lm, Sugihara 2011)
-                                            d_n = λ ½|e_n|²    (lm_chan, Chan & Lawrence 1988)
+                                            d_n = μ ½|e_n|²    (lm_chan, Chan & Lawrence 1988)
                                             d_n = λ²           (dls, Wampler 1986)
     θ_n  ← θ_n + step · Δθ_n  (clipped to the joint limits when limits=True)
 
@@ -18,9 +18,8 @@ for both. Each target keeps the best pose it saw (the last one when it converged
 
 from __future__ import annotations
 
-import math
+import dataclasses
 import time
-from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -30,13 +29,12 @@ from ..errors import ParameterError
 from ..kinematics.chain import Chain
 from ..model.skeleton import Pose, Skeleton
 from .problem import IKProblem, ik_problem
-from .rules import SOLVERS, Rule
-from .step import rule_params
-from .stopping import GO_ON, Reasons, StopRule, at_limit_many, improves_many, stop_rule
+from .registry import DEFAULT_METHOD, REGISTRY, Method, MethodSetting
+from .rules import Rule
+from .settings import PLAIN, Stepping, split
+from .stopping import GO_ON, Reasons, StopRule, at_limit_many, improves_many
 
 Array = NDArray[np.float64]
-BATCH_METHODS = tuple(name for name, rule in SOLVERS.items() if rule.damped)
-"""The rules :func:`solve_batch` runs: those of the damped form ``Jᵀ (J Jᵀ + d I)⁻¹ e``."""
 
 
 @dataclass(frozen=True)
@@ -201,26 +199,33 @@ def iterate_many(problem: IKProblem, rule: Rule, params: dict[str, object], step
 
 
 def solve_batch(sk: Skeleton, pose: Pose | ArrayLike | None, targets: ArrayLike, chain: Chain | None = None, *,
-                start: str | None = None, end: str | Sequence[str] | None = None, method: str = "lm",
-                step: float = 1.0, tol: float = 1e-3, max_iter: int = 200, lam: float | None = None,
-                wbar: float = 1e-3, limits: bool = False, window: int = 10, progress_tol: float = 1e-4,
-                patience: int | None = 20, stall_tol: float = 1e-12) -> BatchResult:
+                method: str | Method | MethodSetting = DEFAULT_METHOD, stop: StopRule | None = None,
+                stepping: Stepping | None = None, limits: bool = False, **kw: object) -> BatchResult:
     """Solve IK for ``N`` targets ``(N, 3)`` (or ``(N, n_eff, 3)``) from the same start pose.
 
-    ``method``: ``"lm"`` (Sugihara's damping ``½|e|² + wbar``, length²), ``"lm_chan"``
-    (``lam · ½|e|²``, default ``lam = 1``) or ``"dls"`` (``lam²``, default ``lam = 0.1`` length
-    units). Other parameters as :func:`ikteach.solve`, whose stop rules it shares. Returns a frozen
-    :class:`BatchResult`; no NaN ever (a target whose step goes non-finite keeps its best pose,
-    reason ``numerical``).
+    ``method``: a damped method of the registry (:attr:`~ikteach.ik.registry.Method.damped`):
+    ``"dls"`` (``lam²``, default ``lam = 0.1`` length units; the library's one default), ``"lm"``
+    (Sugihara's damping ``½|e|² + wbar``, length²) or ``"lm_chan"`` (``mu · ½|e|²``, ``mu`` a pure
+    number, default 1). ``stop``, ``limits`` and the flat keywords (``tol=``, ``max_iter=``,
+    ``start=``/``end=``, the method's parameters) as :func:`ikteach.solve`, whose stop rules it
+    shares; of the step settings only ``step`` applies. Returns a frozen :class:`BatchResult`; no
+    NaN ever (a target whose step goes non-finite keeps its best pose, reason ``numerical``).
     """
     t0 = time.perf_counter()
-    if method not in BATCH_METHODS:
-        raise ParameterError(f"unknown batch method {method!r}; choose one of {', '.join(BATCH_METHODS)}")
-    if not (isinstance(step, (int, float)) and math.isfinite(step) and step > 0):
-        raise ParameterError(f"step must be a positive finite number, got {step!r}")
-    stop = stop_rule(tol, max_iter, stall_tol, patience, window, progress_tol)
-    problem = ik_problem(sk, pose, targets, chain, start=start, end=end, limits=limits, batch=True)
-    params = rule_params(lam, {"wbar": wbar})
-    tr = iterate_many(problem, SOLVERS[method], params, float(step), stop)
+    st = split(method, stop, stepping, kw, where="solve_batch")
+    m = st.method.method
+    if not m.damped:
+        raise ParameterError(f"solve_batch runs the damped methods ({', '.join(batch_methods())}), not {m.name!r}")
+    if dataclasses.replace(st.stepping, step=1.0) != PLAIN:
+        raise ParameterError("solve_batch takes step= only; clamp_error, clamp_angle, line_search and jacobian "
+                             "are settings of ikteach.solve")
+    problem = ik_problem(sk, pose, targets, chain, limits=limits, batch=True, **st.chain_kw)
+    assert m.rule is not None
+    tr = iterate_many(problem, m.rule, st.method.params, float(st.stepping.step), st.stop)
     return BatchResult(tr.theta, tr.reason == "converged", tr.iters, tr.error, tr.reason, problem.target,
-                       problem.chain, method, problem.theta, time.perf_counter() - t0)
+                       problem.chain, m.name, problem.theta, time.perf_counter() - t0)
+
+
+def batch_methods() -> tuple[str, ...]:
+    """The registered methods :func:`solve_batch` runs: those of the damped form ``Jᵀ (J Jᵀ + d I)⁻¹ e``."""
+    return tuple(name for name, m in REGISTRY.items() if m.damped)

@@ -18,11 +18,15 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..kinematics.kernel import ChainKinematics
+
+if TYPE_CHECKING:
+    from .problem import IKProblem
 
 Array = NDArray[np.float64]
 Point = Sequence[float]
@@ -73,3 +77,21 @@ def ccd_sweep(kin: ChainKinematics, q: Array, target: Array, lower: Array, upper
         if limits:
             q[c] = min(max(q[c], lower[c]), upper[c])
     return q
+
+
+class CCDStep:
+    """One CCD sweep (:func:`ccd_sweep`) per iteration: the step of the registry's ``ccd`` entry
+    (no Jacobian; the driver's step settings do not apply)."""
+
+    name = "ccd"
+    needs_jacobian = False
+
+    def __init__(self, problem: IKProblem) -> None:
+        self.problem = problem
+
+    def __call__(self, q: list[float], e: list[float], err: float, J: list[list[float]] | None
+                 ) -> tuple[list[float], float, float]:
+        p = self.problem
+        q_new: list[float] = ccd_sweep(p.kinematics, np.array(q), p.target, p.chain.lower, p.chain.upper,
+                                       p.limits).tolist()
+        return q_new, math.dist(q_new, q), 1.0

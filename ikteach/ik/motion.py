@@ -24,6 +24,7 @@ from ..errors import ParameterError, TargetError
 from ..kinematics.chain import Chain
 from ..kinematics.fk import forward_kinematics
 from ..model.skeleton import Motion, Pose, Skeleton, theta_of
+from .registry import DEFAULT_METHOD, takes
 from .result import IKResult
 from .solve import solve
 
@@ -129,7 +130,8 @@ class MotionIKResult:
 
 
 def reach_in_motion(sk: Skeleton, motion: Motion, chain: Chain, goal: ArrayLike | Callable[[int], ArrayLike], *,
-                    start: int, stop: int, ramp: int, method: str | Callable[..., Array] = "lm", pull: float = 0.5,
+                    start: int, stop: int, ramp: int, method: str | Callable[..., Array] = DEFAULT_METHOD,
+                    pull: float = 0.5,
                     warm_start: bool = False, **solve_kw: object) -> MotionIKResult:
     """Blend a reach for ``goal`` into ``motion`` between frames ``start`` and ``stop``.
 
@@ -139,7 +141,8 @@ def reach_in_motion(sk: Skeleton, motion: Motion, chain: Chain, goal: ArrayLike 
 
     A chain with more DOF than the 3 coordinates it must match has many poses per target; to stay
     close to the recording, each frame starts from its recorded pose (``warm_start=True``: from
-    the previous frame's result instead) and, with ``method="pinv_nullspace"``, the secondary goal
+    the previous frame's result instead) and, with a method that takes a ``secondary`` goal
+    (``pinv_nullspace``; the registry says which), the secondary goal
     ``φ = pull · (θ_recorded − θ)`` pulls the pose back towards the recording inside the null space
     (Buss 2004, eq. 9), so the edit fades out with the weight instead of leaving a changed pose
     behind.
@@ -161,13 +164,14 @@ def reach_in_motion(sk: Skeleton, motion: Motion, chain: Chain, goal: ArrayLike 
     results: list[IKResult | None] = [None] * n
     correction = np.zeros(sk.n_dof)
     run: Callable[..., IKResult] = solve  # solve_kw go to solve unchanged (it checks them)
+    pulls = takes(method, "secondary")  # a method with a secondary goal in the null space
     for f in range(n):
         if w[f] <= 0.0:
             correction[:] = 0.0
             continue
         th0 = frames[f] + (correction if warm_start else 0.0)
         kw = dict(solve_kw)
-        if method == "pinv_nullspace" and pull > 0:
+        if pull > 0 and pulls:
             q_rec = motion.frames[f][chain.dof].copy()
             kw["secondary"] = lambda q, q_rec=q_rec: pull * (q_rec - q)
         r = run(sk, th0, T[f], chain=chain, method=method, **kw)

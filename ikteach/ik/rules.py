@@ -5,7 +5,8 @@ use, so any user function of that shape can stand in for one (the notebooks pass
 wrong variants). Each rule here is a :class:`Rule` record (made by the ``@rule`` decorator):
 callable exactly like the function it holds, and saying whether it has the damped form
 ``Jᵀ (J Jᵀ + d I)⁻¹ e`` and its ``d`` (then :func:`ikteach.solve` may take a 3×3 fast path on
-floats, and :func:`ikteach.solve_batch` runs it on arrays). ``SOLVERS`` maps names to rules.
+floats, and :func:`ikteach.solve_batch` runs it on arrays). Each rule is one entry of the method
+registry (:mod:`ikteach.ik.registry`), whose ``SOLVERS`` maps names to rules.
 Units: ``e`` and ``λ`` in skeleton length units, ``Δθ`` in radians (before the driver multiplies
 it by ``step``).
 
@@ -21,6 +22,7 @@ Levenberg–Marquardt method*, IEEE T-RO 27(5) (2011).
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
 from operator import mul
@@ -159,23 +161,36 @@ def transpose(J: Array, e: Array, **_: object) -> Array:
     return (e @ JJe / den) * g
 
 
+def _renamed(fn: str, old: str, new: str) -> None:
+    warnings.warn(f"{fn}: `{old}` is now called `{new}` (the old name goes in the next release)",
+                  DeprecationWarning, stacklevel=3)
+
+
 @rule("pinv")
-def pinv(J: Array, e: Array, *, tol: float = 1e-6, **_: object) -> Array:
+def pinv(J: Array, e: Array, *, pinv_tol: float = 1e-6, tol: float | None = None, **_: object) -> Array:
     """Pseudoinverse by a hand-made thin SVD: ``Δθ = J⁺ e = V Σ⁺ Uᵀ e``.
 
-    ``Σ⁺`` inverts the singular values ``σ_i > tol`` and zeroes the rest (``tol`` absolute, in
-    length units per radian; 1e-6 as in the course framework). Buss 2004, eq. 8.
+    ``Σ⁺`` inverts the singular values ``σ_i > pinv_tol`` and zeroes the rest (``pinv_tol``
+    absolute, in length units per radian; 1e-6 as in the course framework; the old name ``tol``
+    still works, with a :class:`DeprecationWarning`). Buss 2004, eq. 8.
     """
+    if tol is not None:
+        _renamed("pinv", "tol", "pinv_tol")
+        pinv_tol = tol
     U, s, Vt = np.linalg.svd(J, full_matrices=False)
-    s_inv: Array = np.where(s > tol, 1.0 / np.where(s > tol, s, 1.0), 0.0)
+    s_inv: Array = np.where(s > pinv_tol, 1.0 / np.where(s > pinv_tol, s, 1.0), 0.0)
     dtheta: Array = Vt.T @ (s_inv * (U.T @ e))
     return dtheta
 
 
-def pinv_matrix(J: Array, tol: float = 1e-6) -> Array:
-    """``J⁺ = V Σ⁺ Uᵀ`` as a matrix (same tolerance rule as :func:`pinv`)."""
+def pinv_matrix(J: Array, pinv_tol: float = 1e-6, *, tol: float | None = None) -> Array:
+    """``J⁺ = V Σ⁺ Uᵀ`` as a matrix (same tolerance rule as :func:`pinv`; ``tol`` is the old name
+    of ``pinv_tol``)."""
+    if tol is not None:
+        _renamed("pinv_matrix", "tol", "pinv_tol")
+        pinv_tol = tol
     U, s, Vt = np.linalg.svd(J, full_matrices=False)
-    s_inv: Array = np.where(s > tol, 1.0 / np.where(s > tol, s, 1.0), 0.0)
+    s_inv: Array = np.where(s > pinv_tol, 1.0 / np.where(s > pinv_tol, s, 1.0), 0.0)
     Jp: Array = (Vt.T * s_inv) @ U.T
     return Jp
 
@@ -277,20 +292,29 @@ def sdls(J: Array, e: Array, *, gamma_max: float = np.pi / 4, **_: object) -> Ar
         out += _clamp_max_abs((alpha / si) * v, gamma)
     return _clamp_max_abs(out, gamma_max)
 
-def lm_chan_damping(e2: FloatOrArray, *, lam: float = 1.0, **_: object) -> FloatOrArray:
-    """The ``d`` of :func:`lm_chan`: ``λ E_k`` with ``E_k = ½ eᵀe`` (``e2 = eᵀe``)."""
-    return lam * (0.5 * e2)
+def lm_chan_damping(e2: FloatOrArray, *, mu: float = 1.0, lam: float | None = None, **_: object) -> FloatOrArray:
+    """The ``d`` of :func:`lm_chan`: ``μ E_k`` with ``E_k = ½ eᵀe`` (``e2 = eᵀe``; ``lam`` the old
+    name of ``μ``)."""
+    if lam is not None:
+        _renamed("lm_chan", "lam", "mu")
+        mu = lam
+    return mu * (0.5 * e2)
 
 
 @rule("lm_chan", lm_chan_damping)
-def lm_chan(J: Array, e: Array, *, lam: float = 1.0, **_: object) -> Array:
+def lm_chan(J: Array, e: Array, *, mu: float = 1.0, lam: float | None = None, **_: object) -> Array:
     """Levenberg–Marquardt with Chan & Lawrence's error damping (1988)::
 
-        Δθ = Jᵀ (J Jᵀ + λ E_k I)⁻¹ e,   E_k = ½ eᵀ e
+        Δθ = Jᵀ (J Jᵀ + μ E_k I)⁻¹ e,   E_k = ½ eᵀ e
 
-    The damping shrinks as the error does, so the end game is Gauss–Newton fast.
+    ``μ`` is a pure number (``μ E_k`` is a length², like ``λ²`` of :func:`dls`); the damping
+    shrinks as the error does, so the end game is Gauss–Newton fast. ``lam`` is the old name of
+    ``mu`` (accepted with a :class:`DeprecationWarning`).
     """
-    return J.T @ solve_damped(J, e, float(lm_chan_damping(float(e @ e), lam=lam)))
+    if lam is not None:
+        _renamed("lm_chan", "lam", "mu")
+        mu = lam
+    return J.T @ solve_damped(J, e, float(lm_chan_damping(float(e @ e), mu=mu)))
 
 
 def lm_sugihara_damping(e2: FloatOrArray, *, wbar: float = 1e-3, **_: object) -> FloatOrArray:
@@ -314,26 +338,21 @@ def lm_sugihara(J: Array, e: Array, *, wbar: float = 1e-3, **_: object) -> Array
 
 
 @rule("pinv_nullspace")
-def pinv_nullspace(J: Array, e: Array, *, phi: Array | None = None, tol: float = 1e-6, **_: object) -> Array:
+def pinv_nullspace(J: Array, e: Array, *, phi: Array | None = None, pinv_tol: float = 1e-6,
+                   tol: float | None = None, **_: object) -> Array:
     """Pseudoinverse with a secondary goal in the null space (Buss 2004, eq. 9)::
 
         Δθ = J⁺ e + (I − J⁺ J) φ
 
     ``φ`` (radians, ``n``) is the change the secondary goal wants (e.g. ``−k (θ − θ_rest)``); the
-    projection removes every part of it that would move the effectors.
+    projection removes every part of it that would move the effectors. ``pinv_tol`` as in
+    :func:`pinv` (``tol`` its old name).
     """
-    Jp = pinv_matrix(J, tol)
+    if tol is not None:
+        _renamed("pinv_nullspace", "tol", "pinv_tol")
+        pinv_tol = tol
+    Jp = pinv_matrix(J, pinv_tol)
     out = Jp @ e
     if phi is not None:
         out = out + phi - Jp @ (J @ phi)
     return out
-
-
-SOLVERS: dict[str, Rule] = {r.name: r for r in (
-    transpose, pinv, lstsq, numpy_pinv, normal, dls, dls_svd, sdls, lm_sugihara, lm_chan, pinv_nullspace)}
-"""Name → Δθ rule (a callable :class:`Rule`). ``"lm"`` is Sugihara's; ``"ccd"`` and ``"fabrik"``
-(not Jacobian rules) are steps of their own (:mod:`ikteach.ik.ccd`, :mod:`ikteach.ik.fabrik`) and
-listed in :data:`METHODS`."""
-
-METHODS: tuple[str, ...] = (*SOLVERS, "ccd", "fabrik")
-"""Every ``method=`` that :func:`ikteach.solve` accepts."""

@@ -19,28 +19,30 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..kinematics.chain import Chain
 from ..model.skeleton import Pose, Skeleton
-from .linesearch import Armijo
 from .problem import IKProblem, ik_problem
+from .registry import DEFAULT_METHOD, Method, MethodSetting
 from .result import IKResult
-from .step import Halt, JacobianFn, Step, make_step
-from .stopping import REASONS, Reason, StopRule, held, stop_rule, stuck
+from .settings import Stepping, make_step, split
+from .step import Halt, Step
+from .stopping import REASONS, Reason, Start, StopRule, held, stuck
 from .trace import Trace
 
 Array = NDArray[np.float64]
+MethodChoice = str | Method | MethodSetting | Callable[..., Array]
+"""What ``method=`` takes: a registered name, an entry, an entry with parameter values, or a function."""
 
 
 def iterate(problem: IKProblem, step: Step, stop: StopRule, record_poses: bool = False,
             line_search: bool = False) -> tuple[Reason, str, int, Trace]:
     """Run the loop: ``(reason, message, iterations, trace)``."""
-    kin, tl, gap, beyond = problem.kinematics, problem.target.reshape(-1).tolist(), float(problem.gap), \
-        bool(problem.beyond)
+    kin, tl = problem.kinematics, problem.target.reshape(-1).tolist()
     bounds = (problem.chain.lower.tolist(), problem.chain.upper.tolist()) if problem.limits else None
     q, jac = problem.q0.tolist(), step.needs_jacobian
     x, J = kin.point_rows(q, jac=jac)
@@ -48,22 +50,22 @@ def iterate(problem: IKProblem, step: Step, stop: StopRule, record_poses: bool =
     err = math.hypot(*e)
     trace = Trace(q, err, x, n_eff=problem.chain.n_effectors, steps=line_search,
                   full_theta=kin.full_theta if record_poses else None, window=stop.window)
-    it, err0 = 0, err
-    reason = stop.at_start(err, beyond)
+    it, start = 0, Start(float(problem.gap), bool(problem.beyond), bounds, err)
+    reason = stop.at_start(err, start.beyond)
     while reason is None:
         try:
             q, moved, s = step(q, e, err, J)
         except Halt as halt:
             if halt.reason is not None:
                 return halt.reason, halt.message, it, trace
-            why = stuck(beyond, held(q, bounds), err, err0)
+            why = stuck(start.beyond, held(q, bounds), err, start.err0)
             return why, halt.message if why == "stalled" else "", it, trace
         it += 1
         x, J = kin.point_rows(q, jac=jac)
         e = [a - b for a, b in zip(tl, x, strict=True)]
         err = math.hypot(*e)
         trace.record(q, err, moved, x, s)
-        reason = stop.after_step(err, it, trace.error_ago, gap, beyond, trace.since_best, moved, q, bounds, err0)
+        reason = stop.after_step(err, moved, q, trace, start)
     if reason == "numerical":
         return reason, "the pose became non-finite", it, trace
     if reason == "converged":
@@ -72,52 +74,49 @@ def iterate(problem: IKProblem, step: Step, stop: StopRule, record_poses: bool =
 
 
 def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain: Chain | None = None, *,
-          start: str | None = None, end: str | Sequence[str] | None = None,
-          method: str | Callable[..., Array] = "dls", step: float = 1.0, tol: float = 1e-3,
-          max_iter: int = 200, lam: float | None = None, clamp_error: float | None = None,
-          clamp_angle: float | None = None, limits: bool = False, record_poses: bool = False,
-          secondary: Callable[[Array], Array] | None = None, jacobian: JacobianFn | None = None,
-          stall_tol: float = 1e-12, patience: int | None = 20, window: int = 10,
-          progress_tol: float = 1e-4, line_search: bool | str = False, armijo: float = 1e-4,
-          shrink: float = 0.5, min_step: float = 1e-8, **params: object) -> IKResult:
+          method: MethodChoice = DEFAULT_METHOD, stop: StopRule | None = None, stepping: Stepping | None = None,
+          limits: bool = False, record_poses: bool = False, **kw: object) -> IKResult:
     """Solve IK: move the chain's DOF so that its end point(s) reach ``target``.
 
-    Each iteration takes the error :math:`e = t − x(θ)`, asks the rule for :math:`Δθ(J, e)` and
-    updates :math:`θ ← θ + s · Δθ` (``s = step``), until :math:`|e| < tol` or ``max_iter``.
+    Each iteration takes the error :math:`e = t − x(θ)`, asks the method for :math:`Δθ(J, e)` and
+    updates :math:`θ ← θ + s · Δθ` (``s = step``), until a stop rule ends it (:math:`|e| < tol`,
+    ``max_iter``, …; :mod:`ikteach.ik.stopping`).
 
     Parameters
     ----------
     sk, pose : the skeleton and the start pose (``None``: rest pose).
     target : ``(3,)`` for one effector, ``(n_effectors, 3)`` for several; pinned bones are filled
         in from the start pose, so give targets for ``chain.ends`` only or for all effectors.
-    chain : a :class:`Chain`, or give ``start=`` / ``end=``.
-    method : a name in :data:`ikteach.SOLVERS`, ``"ccd"`` or ``"fabrik"``, or a function
-        ``rule(J, e, **params)``.
-    step : the factor on Δθ (dimensionless). tol : stop when ``|e| < tol`` (length units).
-    lam : damping λ for ``dls``/``dls_svd`` (length units; default 0.1) and ``lm_chan`` (default 1).
-    clamp_error : Buss's clamp, ``e ← e · min(1, D_max/|e|)``. clamp_angle : max ``|Δθ_k|`` (rad).
+    chain : a :class:`Chain`, or give ``start=`` / ``end=`` (bone names) as keywords.
+    method : a name in :data:`ikteach.METHODS` (default ``"dls"``, the one default of the library),
+        a :class:`~ikteach.ik.registry.MethodSetting` (``ikteach.method("dls", lam=0.5)``), or your
+        own function ``rule(J, e, **params)`` (its keywords pass unchecked).
+    stop : the stop settings, a :class:`ikteach.Stop` (``tol`` length units, ``max_iter``,
+        ``patience``, ``stall_tol`` radians, ``window``, ``progress_tol``), default ``Stop()``.
+    stepping : the step settings of a Jacobian method, a :class:`ikteach.Stepping` (``step``,
+        ``clamp_error`` length units, ``clamp_angle`` radians, ``line_search`` an ``Armijo`` or
+        ``None``, ``jacobian`` your own ``J(sk, theta, chain)``), default ``Stepping()``.
     limits : keep every angle inside the ASF ``limits`` (clamp each iteration).
     record_poses : keep every iteration's pose (for animations).
-    secondary : ``φ(θ_chain) → Δθ`` wish for ``pinv_nullspace`` (projected into the null space).
-    jacobian : your own ``J(sk, theta, chain)`` in place of the analytic one (for experiments).
-    stall_tol : "the pose stopped changing": ``|Δθ| ≤ stall_tol · (1 + |θ|)`` (radians).
-    patience : stop after this many iterations without a new lowest error (``stalled``, or
-        ``diverged`` when the error ends above where it started); ``None`` runs to ``max_iter``, so
-        an oscillating or diverging step size shows in full in the history.
-    window, progress_tol : for a target beyond the chain's reach (farther than ``chain.reach``
-        from its first pivot): stop as ``unreachable`` once the error fell by less than
-        ``progress_tol · |e|`` over the last ``window`` iterations, or is within ``tol`` of the
-        lower bound ``|t − p_0| − reach`` (the chain stretched out, pointing at the target). With
-        ``limits=True``, the same test with a DOF at its limit stops as ``limits``.
-    line_search : ``True`` or ``"backtracking"``: choose each iteration's step by a backtracking
-        (Armijo) line search instead of taking ``step`` as it is (Nocedal & Wright 2006, Alg. 3.1;
-        :func:`ikteach.ik.linesearch.backtracking`). From ``s = step`` (shortened so that
-        ``max |s Δθ_k| ≤ clamp_angle``) it tries ``s, shrink·s, shrink²·s, …`` and accepts the
-        first with ``|e(θ + s Δθ)| ≤ |e| + armijo · s · g``, ``g = −eᵀ J Δθ / |e|`` (the slope
-        of ``|e|`` along Δθ), so every iteration lowers the error. No step ``≥ min_step`` that
-        does, or ``g ≥ 0`` (Δθ not a descent direction), ends the solve (``stalled``, or
-        ``unreachable``/``limits``). The accepted steps are in ``history.step``.
-    **params : passed to the rule (``tol`` is reserved for the driver; use ``pinv_tol=``).
+    **kw : the same settings flat, for readability: the fields of ``Stop`` (``tol=1e-4``) and of
+        ``Stepping`` (``step=0.5``; ``line_search=True`` with ``armijo=``, ``shrink=``,
+        ``min_step=`` builds the ``Armijo``), ``start=``/``end=``, and the method's own parameters
+        (``lam=`` of dls, ``wbar=`` of lm, ``mu=`` of lm_chan, ``pinv_tol=``, ``gamma_max=``,
+        ``secondary=`` of pinv_nullspace: :data:`ikteach.REGISTRY` lists each with its unit and
+        bounds). An unknown keyword, another method's parameter or a value out of its bounds is a
+        :class:`~ikteach.errors.ParameterError` that says so.
+
+    The stop settings: ``tol`` stops when ``|e| < tol``; ``patience`` after this many iterations
+    without a new lowest error (``stalled``, or ``diverged`` when the error ends above where it
+    started; ``None`` runs to ``max_iter``); ``stall_tol``: "the pose stopped changing",
+    ``|Δθ| ≤ stall_tol · (1 + |θ|)``; ``window``, ``progress_tol``: for a target beyond the
+    chain's reach, stop as ``unreachable`` once the error fell by less than ``progress_tol · |e|``
+    over the last ``window`` iterations, or is within ``tol`` of the lower bound
+    ``|t − p_0| − reach``; with ``limits=True`` the same test with a DOF at its limit stops as
+    ``limits``. ``line_search``: each iteration's step by a backtracking (Armijo) search from
+    ``s = step`` (Nocedal & Wright 2006, Alg. 3.1), accepting the first ``s`` with
+    ``|e(θ + s Δθ)| ≤ |e| + armijo · s · g``, ``g = −eᵀ J Δθ / |e|``; the accepted steps are in
+    ``history.step``.
 
     Returns
     -------
@@ -127,12 +126,10 @@ def solve(sk: Skeleton, pose: Pose | ArrayLike | None, target: ArrayLike, chain:
         ``singular``, ``numerical`` (:mod:`ikteach.ik.stopping` defines each).
     """
     t0 = time.perf_counter()
-    problem = ik_problem(sk, pose, target, chain, start=start, end=end, limits=limits)
-    mover = make_step(problem, method, step=step, lam=lam, clamp_error=clamp_error, clamp_angle=clamp_angle,
-                      secondary=secondary, jacobian=jacobian, line_search=line_search,
-                      search=Armijo(armijo, shrink, min_step) if line_search else None, params=params)
-    stop = stop_rule(tol, max_iter, stall_tol, patience, window, progress_tol)
-    reason, message, it, trace = iterate(problem, mover, stop, record_poses, bool(line_search))
+    st = split(method, stop, stepping, kw)
+    problem = ik_problem(sk, pose, target, chain, limits=limits, **st.chain_kw)
+    mover = make_step(problem, st.method, st.stepping)
+    reason, message, it, trace = iterate(problem, mover, st.stop, record_poses, st.stepping.line_search is not None)
     theta = problem.theta.copy()  # the start pose with the chain DOF of the best pose found
     theta[problem.chain.dof] = trace.best_q
     best = Pose(sk, theta)

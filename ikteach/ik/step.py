@@ -1,5 +1,4 @@
-"""One iteration's move of the pose: a Jacobian rule's ``Δθ`` (or a CCD sweep, or a FABRIK
-iteration), sized and clipped.
+"""One iteration's move of the pose: a Jacobian rule's ``Δθ`` (or a method's own step), sized and clipped.
 
 For a Jacobian rule (Buss 2004, §4)::
 
@@ -29,11 +28,9 @@ from numpy.typing import NDArray
 from ..errors import ParameterError
 from ..kinematics.chain import Chain
 from ..model.skeleton import Skeleton
-from .ccd import ccd_sweep
-from .fabrik import FABRIKStep
 from .linesearch import Armijo
 from .problem import IKProblem
-from .rules import SOLVERS, Rule, SingularJacobianError, as_rule, damped_step3
+from .rules import Rule, SingularJacobianError, damped_step3
 from .stopping import Reason
 
 Array = NDArray[np.float64]
@@ -65,21 +62,6 @@ class Step(Protocol):
 def _clip(q: list[float], lo: list[float], hi: list[float]) -> list[float]:
     """``clip(q, lower, upper)`` on floats (``±inf`` where a DOF has no limit)."""
     return [min(max(v, a), b) for v, a, b in zip(q, lo, hi, strict=True)]
-
-
-class CCDStep:
-    """One CCD sweep (:func:`ikteach.ik.ccd.ccd_sweep`) per iteration."""
-
-    name = "ccd"
-    needs_jacobian = False
-
-    def __init__(self, problem: IKProblem) -> None:
-        self.problem = problem
-
-    def __call__(self, q: list[float], e: list[float], err: float, J: Rows | None) -> tuple[list[float], float, float]:
-        p = self.problem
-        q_new = ccd_sweep(p.kinematics, np.array(q), p.target, p.chain.lower, p.chain.upper, p.limits).tolist()
-        return q_new, math.dist(q_new, q), 1.0
 
 
 class JacobianStep:
@@ -177,56 +159,3 @@ def _finite(dq: list[float]) -> list[float]:
     if not math.isfinite(math.hypot(*dq)):
         raise Halt("numerical", "the solver returned NaN or inf")
     return dq
-
-
-def _positive(name: str, v: object) -> float:
-    if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
-        raise ParameterError(f"{name} must be a positive finite number, got {v!r}")
-    return float(v)
-
-
-JACOBIAN_FREE = ("ccd", "fabrik")
-"""The methods that are a step of their own, not a Δθ rule."""
-
-
-def rule_of(method: str | Callable[..., Array]) -> Rule | None:
-    """The Δθ rule for ``method=`` (a name in ``SOLVERS``, ``"ccd"``/``"fabrik"`` → ``None``, or a function)."""
-    if isinstance(method, str):
-        if method not in JACOBIAN_FREE and method not in SOLVERS:
-            raise ParameterError(f"unknown method {method!r}; choose one of {', '.join([*SOLVERS, *JACOBIAN_FREE])}")
-        return SOLVERS.get(method)
-    if callable(method):
-        return as_rule(method)
-    raise ParameterError(f"method must be a name or a function, got {method!r}")
-
-
-def rule_params(lam: float | None, params: dict[str, object]) -> dict[str, object]:
-    """The keywords for the rule: ``lam`` (checked, when given) and ``pinv_tol`` passed on as ``tol``."""
-    out = dict(params)
-    if lam is not None:
-        if not (isinstance(lam, (int, float)) and math.isfinite(lam) and lam >= 0):
-            raise ParameterError(f"lam must be a finite number >= 0, got {lam!r}")
-        out["lam"] = lam
-    if "pinv_tol" in out:
-        out["tol"] = out.pop("pinv_tol")
-    return out
-
-
-def make_step(problem: IKProblem, method: str | Callable[..., Array], *, step: float = 1.0, lam: float | None = None,
-              clamp_error: float | None = None, clamp_angle: float | None = None,
-              secondary: Callable[[Array], Array] | None = None, jacobian: JacobianFn | None = None,
-              line_search: bool | str | None = False, search: Armijo | None = None,
-              params: dict[str, object] | None = None) -> Step:
-    """The step of ``solve(method=...)``: CCD, FABRIK, or a Jacobian rule with its settings (checked here)."""
-    rule = rule_of(method)
-    step = _positive("step", step)
-    kw = rule_params(lam, params or {})
-    if line_search not in (False, None, True, "backtracking"):
-        raise ParameterError(f"line_search must be False, True or 'backtracking', got {line_search!r}")
-    if rule is None:
-        if line_search:
-            raise ParameterError(f"line_search needs a Jacobian method (Δθ along which to search), not {method!r}")
-        return FABRIKStep(problem) if method == "fabrik" else CCDStep(problem)
-    return JacobianStep(problem, rule, kw, step=step, clamp_error=clamp_error, clamp_angle=clamp_angle,
-                        secondary=secondary, jacobian=jacobian,
-                        search=(search or Armijo()) if line_search else None)

@@ -35,7 +35,7 @@ import functools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Literal, get_args
+from typing import Literal, Protocol, get_args
 
 import numpy as np
 from numpy.typing import NDArray
@@ -120,6 +120,40 @@ def _check(ok: bool, what: str, v: object) -> None:
 
 
 @dataclass(frozen=True)
+class Start:
+    """What a solve knows before its first step, for :meth:`StopRule.after_step`: ``gap`` (length
+    units; ``−∞`` when the root translates), whether the target is ``beyond`` reach, the chain's
+    joint limits ``bounds = (lower, upper)`` (``None`` without limits) and the start error ``err0``."""
+
+    gap: float
+    beyond: bool
+    bounds: Bounds | None
+    err0: float
+
+
+class ProgressLike(Protocol):
+    """How far a solve has come, for :meth:`StopRule.after_step` (the solve's trace is one):
+    ``iterations`` ``k`` (counting from 1), ``error_ago`` ``|e_{k−window}|`` (``inf`` while
+    ``k < window``) and ``since_best`` (iterations since the last new best)."""
+
+    @property
+    def iterations(self) -> int: ...
+    @property
+    def error_ago(self) -> float: ...
+    @property
+    def since_best(self) -> int: ...
+
+
+@dataclass(frozen=True)
+class Progress:
+    """A :class:`ProgressLike` given by value (for a test, or a loop of your own)."""
+
+    iterations: int
+    error_ago: float
+    since_best: int
+
+
+@dataclass(frozen=True)
 class StopRule:
     """The stop settings of a solve: ``tol`` (length units), ``max_iter``, ``stall_tol`` (radians),
     ``patience`` (iterations without a new best; ``None``: never), ``window`` and
@@ -153,28 +187,28 @@ class StopRule:
             return "unreachable" if beyond else "max_iter"
         return None
 
-    def after_step(self, err: float, it: int, err_ago: float, gap: float, beyond: bool, since_best: int,
-                   moved: float, q: Sequence[float], bounds: Bounds | None, err0: float) -> Reason | None:
-        """The reason to stop after step ``it`` (counting from 1), or ``None``.
+    def after_step(self, err: float, moved: float, q: Sequence[float], progress: ProgressLike,
+                   start: Start) -> Reason | None:
+        """The reason to stop after step ``k = progress.iterations`` (counting from 1), or ``None``.
 
-        ``err_ago`` is ``|e_{k−window}|`` (``inf`` while ``k < window``), ``since_best`` the
-        iterations since the last new best, ``moved`` ``|Δθ|`` of this step, ``q`` the pose and
-        ``bounds`` its joint limits ``(lower, upper)`` (``None`` without limits; :func:`at_limit`
-        is evaluated only when a test needs it).
+        ``err`` is ``|e_k|``, ``moved`` ``|Δθ|`` of this step, ``q`` the pose; ``progress`` gives
+        ``|e_{k−window}|`` and the iterations since the last new best, ``start`` the gap, the
+        joint limits (:func:`at_limit` is evaluated only when a test needs it) and ``|e_0|``.
         """
         if not math.isfinite(err):
             return "numerical"
         if err < self.tol:
             return "converged"
-        slow = err_ago - err <= self.progress_tol * err
-        if beyond and (err - gap < self.tol or slow):
+        slow = progress.error_ago - err <= self.progress_tol * err
+        beyond, bounds = start.beyond, start.bounds
+        if beyond and (err - start.gap < self.tol or slow):
             return "unreachable"
         if slow and held(q, bounds):
             return "limits"
         still = moved <= self.stall_tol * STILL_CAP and moved <= self.stall_tol * (1.0 + math.hypot(*q))
-        if still or (self.patience is not None and since_best >= self.patience):
-            return stuck(beyond, held(q, bounds), err, err0)
-        if it >= self.max_iter:
+        if still or (self.patience is not None and progress.since_best >= self.patience):
+            return stuck(beyond, held(q, bounds), err, start.err0)
+        if progress.iterations >= self.max_iter:
             return "unreachable" if beyond else "max_iter"
         return None
 
@@ -221,6 +255,10 @@ class StopRule:
 def _cached(tol: float, max_iter: int, stall_tol: float, patience: int | None, window: int,
             progress_tol: float) -> StopRule:
     return StopRule(tol, max_iter, stall_tol, patience, window, progress_tol)
+
+
+Stop = StopRule
+"""The stop settings of a solve (another name of :class:`StopRule`): ``Stop(tol=1e-4, max_iter=50)``."""
 
 
 def stop_rule(tol: float = 1e-3, max_iter: int = 200, stall_tol: float = 1e-12, patience: int | None = 20,

@@ -55,9 +55,11 @@ class Trace:
         self.effectors = [np.reshape(x0, (n_eff, 3))] if full_theta is not None else None
         self.best_q, self.best_err = q0, err0
         self.since_best = 0
+        self.iterations = 0
 
     def record(self, q: list[float], err: float, moved: float, x: list[float], s: float) -> None:
         """One iteration: the pose ``q`` it reached, its error, ``|Δθ|`` and the step ``s``."""
+        self.iterations += 1
         self.moved.append(moved)
         if self.steps is not None:
             self.steps.append(s)

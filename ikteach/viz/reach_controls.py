@@ -14,7 +14,7 @@ import traitlets
 
 from .reach_state import ReachState
 
-__all__ = ["Controls", "layout", "make_controls"]
+__all__ = ["Controls", "layout", "make_controls", "show_unused"]
 
 READOUT_CLASS = "ikteach-readout"
 MESSAGE_CLASS = "ikteach-message"
@@ -75,10 +75,8 @@ def _sliders(state: ReachState, continuous: bool) -> list[W.FloatSlider]:
 def _texts(state: ReachState, unit: str) -> list[W.ValueWidget]:
     s = state.settings
     lay = W.Layout(width="auto", max_width="100%")
-    return [W.FloatText(value=s.step, description="step", style=STYLE, layout=lay,
-                        tooltip="θ ← θ + step·Δθ (dimensionless)"),
-            W.FloatText(value=s.lam, description=f"λ ({unit})", style=STYLE, layout=lay,
-                        tooltip="damping λ of dls / dls_svd / lm_chan"),
+    return [W.FloatText(value=s.step, description="step", style=STYLE, layout=lay, tooltip=TOOLTIPS["step"]),
+            W.FloatText(value=s.lam, description=f"λ ({unit})", style=STYLE, layout=lay, tooltip=TOOLTIPS["lam"]),
             W.FloatText(value=s.tol, description=f"tol ({unit})", style=STYLE, layout=lay,
                         tooltip="stop when |e| < tol"),
             W.IntText(value=s.max_iter, description="max iter", style=STYLE, layout=lay)]
@@ -115,8 +113,23 @@ def make_controls(state: ReachState, unit: str, *, continuous: bool, browser: bo
     message.add_class(MESSAGE_CLASS)
     error_curve = W.HTML(value="", layout=W.Layout(max_width="100%"))
     error_curve.add_class("ikteach-error-curve")
-    return Controls(x, y, z, start, end, method, step, lam, tol, max_iter, warm, limits, jac, ell, buttons,
-                    player, frame, readout, message, error_curve, browser)
+    c = Controls(x, y, z, start, end, method, step, lam, tol, max_iter, warm, limits, jac, ell, buttons,
+                 player, frame, readout, message, error_curve, browser)
+    show_unused(c, state, unit)
+    return c
+
+
+TOOLTIPS = {"step": "θ ← θ + step·Δθ (dimensionless)", "lam": "damping λ of dls / dls_svd (length units)"}
+
+
+def show_unused(c: Controls, state: ReachState, unit: str) -> None:
+    """Disable the boxes the chosen method does not use (:meth:`ReachState.unused`), saying why in
+    the label and the tooltip; enable the others."""
+    for key, w, label in (("step", c.step, "step"), ("lam", c.lam, f"λ ({unit})")):
+        why = state.unused(key)
+        w.disabled = why is not None
+        w.description = label if why is None else f"{label}: unused"
+        w.tooltip = TOOLTIPS[key] if why is None else why
 
 
 def _wrap(children: list[W.Widget]) -> W.Box:

@@ -25,8 +25,9 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..analysis.targets import reachable_target
 from ..errors import IKTeachError, ParameterError, TargetError
+from ..ik.params import unit_scale
+from ..ik.registry import DEFAULT_METHOD, METHODS, REGISTRY, Method, own_rule
 from ..ik.result import IKResult
-from ..ik.rules import METHODS
 from ..ik.solve import solve
 from ..kinematics.chain import Chain, default_chain_bones
 from ..kinematics.fk import forward_kinematics
@@ -113,7 +114,7 @@ class ReachState:
     # -- construction ---------------------------------------------------------------------------
     @classmethod
     def build(cls, sk: Skeleton, pose: Pose | ArrayLike | None = None, start: str | None = "lowerback",
-              end: str | None = "rfingers", method: str | Callable[..., Any] = "dls", *,
+              end: str | None = "rfingers", method: str | Callable[..., Any] = DEFAULT_METHOD, *,
               target: ArrayLike | None = None,
               step: float = 1.0, lam: float = 0.1, tol: float = 1e-3, max_iter: int = 100,
               warm_start: bool = False, solve_kw: dict[str, object] | None = None) -> ReachState:
@@ -168,13 +169,49 @@ class ReachState:
         good = getattr(self.settings, key)
         if not math.isfinite(f):
             raise ParameterError(f"{PARAM_NAMES[key]} must be a finite number, got {v!r}; keeping {good}")
-        lo, hi, closed = {"step": (0.0, 10.0, False), "lam": (0.0, 10.0 * self.size, True),
-                          "tol": (0.0, 0.5 * self.size, False), "max_iter": (1.0, 100000.0, True)}[key]
+        lo, hi, closed = self.bounds(key)
         if not ((lo <= f if closed else lo < f) and f <= hi):
             lo_s = f"[{fmt_number(lo)}" if closed else f"({fmt_number(lo)}"
             raise ParameterError(f"{PARAM_NAMES[key]} = {fmt_number(f)} is out of range {lo_s}, {fmt_number(hi)}]; "
                                  f"keeping {fmt_number(good)}")
         return int(f) if key == "max_iter" else f
+
+    def bounds(self, key: ParamKey) -> tuple[float, float, bool]:
+        """``(low, high, low_closed)`` of a control: ``λ`` by the registry's bounds of ``lam``, up to 10
+        skeleton sizes in its unit (length); ``step`` in ``(0, 10]``, ``tol`` in ``(0, size/2]``."""
+        if key == "lam":
+            p = REGISTRY["dls"].param("lam")
+            assert p is not None
+            return p.low, min(p.high, 10.0 * unit_scale(p.unit, self.size)), not p.low_open
+        return {"step": (0.0, 10.0, False), "tol": (0.0, 0.5 * self.size, False),
+                "max_iter": (1.0, 100000.0, True)}[key]
+
+    @property
+    def method(self) -> Method:
+        """The registry's entry of the chosen method (a Python rule's: unchecked, it takes what it gets)."""
+        arg = self.method_arg()
+        return own_rule(arg) if callable(arg) else REGISTRY[arg]
+
+    def unused(self, key: str) -> str | None:
+        """Why the chosen method does not use the control ``key`` (``step``, ``lam``), or ``None``."""
+        m = self.method
+        if key == "lam" and m.checked and m.param("lam") is None:
+            own = f" (its parameters: {', '.join(m.param_names)})" if m.params else ""
+            return f"{m.name} takes no λ{own}"
+        if key == "step" and not m.stepping:
+            return f"{m.name} takes no step: {m.summary}"
+        return None
+
+    def solve_settings(self) -> dict[str, object]:
+        """The keywords of :func:`ikteach.solve` for the current settings: ``step`` and ``lam`` only
+        for a method that takes them (:meth:`unused`)."""
+        g = self.settings
+        kw: dict[str, object] = {"method": self.method_arg(), "tol": g.tol, "max_iter": g.max_iter, "limits": g.limits}
+        if self.unused("step") is None:
+            kw["step"] = g.step
+        if self.unused("lam") is None:
+            kw["lam"] = g.lam
+        return kw
 
     def check_target(self, t: ArrayLike) -> Array:
         """``t`` as a ``(3,)`` array inside :attr:`box`, or a :class:`TargetError` with the message."""
@@ -254,13 +291,14 @@ class ReachState:
 
         Returns the result (also :attr:`result`), or ``None`` with a message when the solve fails
         or gives a non-finite pose; the pose shown is kept then."""
-        g = self.settings
         start = self.pose0 if from_start else self.pose
         t0 = time.perf_counter()
         try:
-            res = solve(self.sk, start, self.target, chain=self.chain, method=self.method_arg(), step=g.step, tol=g.tol,
-                        max_iter=g.max_iter if max_iter is None else max_iter, lam=g.lam,
-                        record_poses=True, limits=g.limits, **self.solve_kw)  # type: ignore[arg-type]
+            kw = self.solve_settings()
+            if max_iter is not None:
+                kw["max_iter"] = max_iter
+            run: Callable[..., IKResult] = solve  # the keywords are checked by solve
+            res = run(self.sk, start, self.target, chain=self.chain, record_poses=True, **kw, **self.solve_kw)
         except (IKTeachError, ValueError, np.linalg.LinAlgError) as exc:
             self.set_message("solve", f"the solve failed: {exc}; keeping the last good pose")
             return None

@@ -37,13 +37,14 @@ import ipywidgets as W
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ..ik.registry import DEFAULT_METHOD
 from ..ik.result import IKResult
 from ..kinematics.chain import Chain, default_chain_bones
 from ..kinematics.jacobian import jacobian
 from ..model.skeleton import Pose, Skeleton
 from .draw import SkeletonArtist, length_unit
 from .error_curve import error_curve_svg
-from .reach_controls import MESSAGE_CLASS, READOUT_CLASS
+from .reach_controls import MESSAGE_CLASS, READOUT_CLASS, show_unused
 from .reach_mpl import MatplotlibView, is_ipympl
 from .reach_state import PARAM_KEYS, ParamKey, ReachState, fmt_number
 
@@ -112,7 +113,7 @@ class ReachPanel:
     """
 
     def __init__(self, sk: Skeleton, pose: Pose | ArrayLike | None = None, start: str | None = "lowerback",
-                 end: str | None = "rfingers", method: str | Callable[..., Any] = "dls", *,
+                 end: str | None = "rfingers", method: str | Callable[..., Any] = DEFAULT_METHOD, *,
                  target: ArrayLike | None = None,
                  step: float = 1.0, lam: float = 0.1, tol: float = 1e-3, max_iter: int = 100,
                  view: ViewName | None = None, live: bool | None = None, warm_start: bool | None = None,
@@ -449,6 +450,8 @@ class ReachPanel:
         self._show_messages()
         if key == "method" and self.mpl is None:
             self._set_page_model()  # the page may not have this rule, or have it again
+        if ok and key == "method":
+            show_unused(self._parts, self.state, self.unit)
         if ok and self._page_does(key):
             return  # the page solves this change and sends it as a request
         if ok:

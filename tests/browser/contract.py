@@ -161,8 +161,8 @@ def direct_solve(panel: Any, pose: Any) -> Any:
     import ikteach
 
     g = panel.settings  # the control values the panel last accepted (what it solved with)
-    return ikteach.solve(panel.sk, pose, g["target"], chain=panel.chain, method=g["method"], step=g["step"],
-                         tol=g["tol"], max_iter=g["max_iter"], lam=g["lam"], **panel.solve_kw)
+    kw = panel.state.solve_settings()  # step and λ only for a method that takes them
+    return ikteach.solve(panel.sk, pose, g["target"], chain=panel.chain, **kw, **panel.state.solve_kw)
 
 
 def slider_text(slider: Any, value: float | None = None) -> str:
@@ -174,4 +174,4 @@ def slider_text(slider: Any, value: float | None = None) -> str:
 def method_names() -> tuple[str, ...]:
     import ikteach
 
-    return tuple(getattr(ikteach, "METHODS", (*ikteach.SOLVERS, "ccd")))
+    return tuple(ikteach.METHODS)
