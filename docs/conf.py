@@ -232,6 +232,21 @@ def write_cli_reference() -> Path:
 
 write_cli_reference()
 
+
+def write_methods_table() -> Path:
+    """Write ``_generated/methods.md``: the method registry as a table (``ikteach.ik.registry``)."""
+    from ikteach.ik.registry import methods_table
+
+    out = DOCS / "_generated" / "methods.md"
+    out.parent.mkdir(exist_ok=True)
+    text = methods_table()
+    if not out.exists() or out.read_text() != text:
+        out.write_text(text)
+    return out
+
+
+write_methods_table()
+
 import course_pages  # noqa: E402
 
 EXERCISES = course_pages.write_pages(DOCS / "_generated", NOTEBOOKS, teacher=TEACHER)

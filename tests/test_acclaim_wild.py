@@ -205,7 +205,7 @@ def test_bone_lengths_hold_in_every_frame(amc: str) -> None:
 def test_save_then_load_gives_the_same_numbers(amc: str, tmp_path: Path) -> None:
     sk, motion, _ = _load(amc)
     ikteach.save_asf(tmp_path / "s.asf", sk, angle="rad")
-    ikteach.save_amc(tmp_path / "m.amc", sk, motion, degrees=False)
+    ikteach.save_amc(tmp_path / "m.amc", sk, motion, angle="rad")
     with warnings.catch_warnings(record=True) as rec:
         warnings.simplefilter("always")
         sk2 = ikteach.load_asf(tmp_path / "s.asf")

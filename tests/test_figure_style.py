@@ -26,8 +26,8 @@ def setup():
     sk, motion = ikteach.load_default()
     chain = ikteach.Chain(sk, start="lowerback", end="rfingers")
     t = ikteach.forward_kinematics(sk, motion.pose(0)).end_of("rfingers") + [0.2, 0.3, 0.15]
-    res = {m: ikteach.solve(sk, motion.pose(0), t, chain=chain, method=m, step=0.5, record_poses=True,
-                            max_iter=30)
+    res = {m: ikteach.solve(sk, motion.pose(0), t, chain=chain, method=m, record_poses=True, max_iter=30,
+                            **({"step": 0.5} if ikteach.REGISTRY[m].stepping else {}))  # ccd takes no step
            for m in ikteach.METHODS}
     return sk, motion, chain, t, res
 

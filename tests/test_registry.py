@@ -146,3 +146,25 @@ def test_a_users_own_rule_takes_its_own_keywords(arm) -> None:
 
     r = ik.solve(sk, q0, t, ch, method=half_pinv, gain=0.9, max_iter=5)
     assert seen["gain"] == 0.9 and r.method == "half_pinv"
+
+
+def test_save_amc_takes_angle_like_save_asf(tmp_path) -> None:
+    sk, motion = ik.load_default()
+    clip = ik.Motion(sk, motion.frames[:2])
+    ik.save_amc(tmp_path / "a.amc", sk, clip, angle="rad")
+    with pytest.warns(DeprecationWarning, match="angle="):
+        ik.save_amc(tmp_path / "b.amc", sk, clip, degrees=False)
+    assert (tmp_path / "a.amc").read_text() == (tmp_path / "b.amc").read_text()
+    assert ":RADIANS" in (tmp_path / "a.amc").read_text()
+    with pytest.raises(ik.ParameterError, match="angle"):
+        ik.save_amc(tmp_path / "c.amc", sk, clip, angle="grad")
+    assert "angle" in inspect.signature(ik.save_asf).parameters
+
+
+def test_the_docs_method_table_is_the_registry() -> None:
+    from ikteach.ik.registry import methods_table
+
+    text = methods_table()
+    for name, m in ik.REGISTRY.items():
+        assert f"| `{name}` | {m.summary} |" in text
+    assert f"is `{ik.DEFAULT_METHOD}`" in text

@@ -68,7 +68,7 @@ def test_amc_roundtrip(tmp_path: Path, amc: str, asf: str, degrees: bool) -> Non
     sk = ikteach.load_asf(asf_p, scale=0.4)
     m = ikteach.load_amc(amc_p, sk)
     out = tmp_path / "out.amc"
-    ikteach.save_amc(out, sk, m, degrees=degrees)
+    ikteach.save_amc(out, sk, m, angle="deg" if degrees else "rad")
     back = ikteach.load_amc(out, sk)
     np.testing.assert_array_equal(back.frame_numbers, m.frame_numbers)
     np.testing.assert_allclose(back.frames, m.frames, rtol=0, atol=1e-9)

@@ -289,6 +289,19 @@ def own_rule(fn: Callable[..., object]) -> Method:
                   checked=False)
 
 
+def methods_table() -> str:
+    """The registry as a Markdown table (the docs' method table is this text): name, what it is,
+    whether it needs ``J``, its parameters with unit, default and bounds, and the reference."""
+    rows = ["| method | what it is | needs J | parameters: default, bounds and unit | reference |",
+            "| --- | --- | --- | --- | --- |"]
+    for m in REGISTRY.values():
+        ps = "; ".join(f"`{p.name}` = {p.default:g} in {p.bounds_text()}" if p.kind == "number" and p.default is not None
+                       else f"`{p.name}` ({p.kind}, {p.unit})" for p in m.params) or "—"
+        rows.append(f"| `{m.name}` | {m.summary} | {'yes' if m.needs_jacobian else 'no'} | {ps} | {m.reference} |")
+    return "\n".join(rows) + f"\n\nThe default method everywhere (`solve`, `solve_batch`, `reach_in_motion`, the " \
+        f"panel, the command line) is `{DEFAULT_METHOD}`.\n"
+
+
 def _jacobian(rule: Rule, summary: str, *params: Param, reference: str = "",
               deprecated: Mapping[str, str] | None = None) -> Method:
     return Method(rule.name, summary, tuple(params), rule=rule, reference=reference, deprecated=deprecated or {})

@@ -373,11 +373,22 @@ def _bone_values(sk: Skeleton, th: NDArray[np.float64], i: int, degrees: bool) -
     return out
 
 
-def save_amc(path: str | Path, sk: Skeleton, motion: Motion, degrees: bool = True) -> None:
-    """Write ``motion`` as AMC (degrees by default; root translation divided by ``sk.scale``).
+def save_amc(path: str | Path, sk: Skeleton, motion: Motion, angle: str = "deg", *,
+             degrees: bool | None = None) -> None:
+    """Write ``motion`` as AMC (root translation divided by ``sk.scale``); ``angle`` ``"deg"``
+    (``:DEGREES``, the default) or ``"rad"`` (``:RADIANS``), the same keyword as
+    :func:`ikteach.save_asf` (``degrees=True/False`` is its old form, accepted with a
+    :class:`DeprecationWarning`).
 
     Values are written with 17 significant digits so reading back gives the same numbers.
     """
+    if isinstance(angle, bool) or degrees is not None:  # the old degrees=, by keyword or by position
+        warnings.warn("save_amc: `degrees=` is now `angle='deg'|'rad'` (as in save_asf; the old name goes in the "
+                      "next release)", DeprecationWarning, stacklevel=2)
+        angle = "deg" if (angle if isinstance(angle, bool) else degrees) else "rad"
+    if angle not in ("deg", "rad"):
+        raise ParameterError(f"angle must be 'deg' or 'rad', got {angle!r}")
+    degrees = angle == "deg"
     if motion.skeleton.n_dof != sk.n_dof:
         raise ParameterError("the motion does not belong to this skeleton")
     assert motion.frame_numbers is not None
