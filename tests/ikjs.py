@@ -224,6 +224,18 @@ VARIANTS: list[dict[str, object]] = [
 ]
 
 
+STEP_KEYS = ("step", "clamp_angle", "clamp_error", "line_search")
+METHOD_KEYS = ("lam", "pinv_tol", "wbar", "mu", "gamma_max")
+
+
+def taken(method: str, variant: dict[str, object]) -> dict[str, object]:
+    """The settings of ``variant`` that ``method`` takes (the registry says which; ikteach.solve
+    refuses the others): its own parameters, the step settings only for a Jacobian method."""
+    m = ikteach.REGISTRY[method]
+    return {k: v for k, v in variant.items()
+            if not (k in METHOD_KEYS and m.param(k) is None) and not (k in STEP_KEYS and not m.stepping)}
+
+
 def far_target(case: Case, factor: float = 1.6) -> list[float]:
     """A point ``factor × reach`` from the first pivot, away from the end point: out of reach."""
     kin = case.chain
@@ -257,7 +269,7 @@ def problems(case: Case, methods: list[str], seed: int, n_reach: int = 2) -> lis
             Tl = ikteach.random_reachable_targets(sk, case.pose, ch, 1, seed=seed + 1)
             out.append((target(Tl[0]), {"method": meth, "limits": True}))
         for k, v in enumerate(VARIANTS):
-            out.append((target(T[n_reach + k % 2]), {"method": meth, **v}))
+            out.append((target(T[n_reach + k % 2]), {"method": meth, **taken(meth, v)}))
     return out
 
 

@@ -295,8 +295,9 @@ def methods_table() -> str:
     rows = ["| method | what it is | needs J | parameters: default, bounds and unit | reference |",
             "| --- | --- | --- | --- | --- |"]
     for m in REGISTRY.values():
-        ps = "; ".join(f"`{p.name}` = {p.default:g} in {p.bounds_text()}" if p.kind == "number" and p.default is not None
-                       else f"`{p.name}` ({p.kind}, {p.unit})" for p in m.params) or "—"
+        ps = "; ".join(f"`{p.name}` = {p.default:g} in {p.bounds_text()}"
+                       if p.kind == "number" and p.default is not None else f"`{p.name}` ({p.kind}, {p.unit})"
+                       for p in m.params) or "—"
         rows.append(f"| `{m.name}` | {m.summary} | {'yes' if m.needs_jacobian else 'no'} | {ps} | {m.reference} |")
     return "\n".join(rows) + f"\n\nThe default method everywhere (`solve`, `solve_batch`, `reach_in_motion`, the " \
         f"panel, the command line) is `{DEFAULT_METHOD}`.\n"

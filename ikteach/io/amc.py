@@ -373,7 +373,7 @@ def _bone_values(sk: Skeleton, th: NDArray[np.float64], i: int, degrees: bool) -
     return out
 
 
-def save_amc(path: str | Path, sk: Skeleton, motion: Motion, angle: str = "deg", *,
+def save_amc(path: str | Path, sk: Skeleton, motion: Motion, angle: str | bool = "deg", *,
              degrees: bool | None = None) -> None:
     """Write ``motion`` as AMC (root translation divided by ``sk.scale``); ``angle`` ``"deg"``
     (``:DEGREES``, the default) or ``"rad"`` (``:RADIANS``), the same keyword as

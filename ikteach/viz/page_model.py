@@ -23,14 +23,15 @@ units (file units × ``scale``), angles in radians.
 
 from __future__ import annotations
 
-import inspect
 import math
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..ik.rules import METHODS, SOLVERS
-from ..ik.solve import solve
+from ..ik.linesearch import Armijo
+from ..ik.registry import DEFAULT_METHOD, METHODS, REGISTRY
+from ..ik.settings import Stepping
+from ..ik.stopping import StopRule
 from ..kinematics.chain import Chain
 from ..model.skeleton import Pose, theta_of
 from .reach_state import segment_starts
@@ -53,16 +54,9 @@ def _ints(a: NDArray[np.intp]) -> list[int]:
 
 
 def _rule_params(name: str) -> dict[str, object]:
-    """The keyword parameters of rule ``name`` and their defaults (``tol`` of pinv is ``pinv_tol``
-    for :func:`ikteach.solve`; ``phi`` is the secondary goal, a Python function's)."""
-    if name not in SOLVERS:
-        return {}
-    sig = inspect.signature(SOLVERS[name].fn)
-    out: dict[str, object] = {}
-    for p in sig.parameters.values():
-        if p.kind is p.KEYWORD_ONLY and p.name != "phi":
-            out["pinv_tol" if p.name == "tol" else p.name] = p.default
-    return out
+    """The number parameters of method ``name`` and their defaults, from the registry (``phi`` and
+    ``secondary``, an array and a Python function, are not the page's)."""
+    return {p.name: p.default for p in REGISTRY[name].params if p.kind == "number"}
 
 
 def method_table() -> list[dict[str, object]]:
@@ -71,9 +65,14 @@ def method_table() -> list[dict[str, object]]:
 
 
 def solve_defaults() -> dict[str, object]:
-    """The defaults of the :func:`ikteach.solve` keywords the page offers."""
-    sig = inspect.signature(solve)
-    return {k: sig.parameters[k].default for k in _PAGE_KEYWORDS}
+    """The defaults of the :func:`ikteach.solve` keywords the page offers (the fields of
+    :class:`ikteach.Stop`, :class:`ikteach.Stepping` and :class:`ikteach.Armijo`, the default method)."""
+    stop, steps, ls = StopRule(), Stepping(), Armijo()
+    d: dict[str, object] = {"method": DEFAULT_METHOD, "lam": None, "limits": False, "line_search": False,
+                            "armijo": ls.c, "shrink": ls.shrink, "min_step": ls.min_step}
+    d |= {f: getattr(stop, f) for f in ("tol", "max_iter", "stall_tol", "patience", "window", "progress_tol")}
+    d |= {f: getattr(steps, f) for f in ("step", "clamp_error", "clamp_angle")}
+    return {k: d[k] for k in _PAGE_KEYWORDS}
 
 
 def _chain(chain: Chain) -> dict[str, object]:

@@ -637,14 +637,14 @@ export function sdls(J, e, { gamma_max = Math.PI / 4 } = {}) {
   return clampMaxAbs(out, gamma_max);
 }
 
-/** The d of lm_chan: λ E_k with E_k = ½ eᵀe (e2 = eᵀe). */
-export const lm_chan_damping = (e2, { lam = 1 } = {}) => lam * (0.5 * e2);
+/** The d of lm_chan: μ E_k with E_k = ½ eᵀe (e2 = eᵀe; μ a pure number, `lam` its old name). */
+export const lm_chan_damping = (e2, { mu = 1, lam = null } = {}) => (lam ?? mu) * (0.5 * e2);
 /** The d of dls: λ². */
 export const dls_damping = (e2, { lam = 0.1 } = {}) => lam * lam;
 /** The d of lm (Sugihara): E_k + w̄ with E_k = ½ eᵀe. */
 export const lm_sugihara_damping = (e2, { wbar = 1e-3 } = {}) => 0.5 * e2 + wbar;
 
-/** Levenberg–Marquardt with Chan & Lawrence's error damping (1988): Δθ = Jᵀ (J Jᵀ + λ E_k I)⁻¹ e. */
+/** Levenberg–Marquardt with Chan & Lawrence's error damping (1988): Δθ = Jᵀ (J Jᵀ + μ E_k I)⁻¹ e. */
 export function lm_chan(J, e, params = {}) {
   return matTVec(J, solveDamped(J, e, lm_chan_damping(dot(e, e), params)));
 }
@@ -1088,7 +1088,7 @@ export function checkOptions(options = {}) {
   }
   positive("step", o.step);
   const params = {};
-  for (const k of ["gamma_max", "wbar"]) if (o[k] !== undefined) params[k] = o[k];
+  for (const k of ["gamma_max", "wbar", "mu"]) if (o[k] !== undefined) params[k] = o[k];
   if (o.pinv_tol !== undefined) params.tol = o.pinv_tol;
   if (o.lam !== null && o.lam !== undefined) {
     if (!(isNum(o.lam) && Number.isFinite(o.lam) && o.lam >= 0)) fail("parameter", `lam must be a finite number >= 0, got ${fmt(o.lam)}`);
