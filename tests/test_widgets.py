@@ -321,8 +321,7 @@ def test_the_page_solves_and_the_kernel_repeats_its_request(humanoid):
     t = p.target + [0.04, -0.03, 0.02]
     theta0 = p.pose0.theta + 0.01
     p._on_view_msg(v, page_request(p, 1, t, theta0, method="pinv", step=0.7), [])
-    direct = ikteach.solve(p.sk, theta0, t, chain=p.chain, method="pinv", step=0.7, tol=1e-5, max_iter=100,
-                           lam=p.settings["lam"])
+    direct = ikteach.solve(p.sk, theta0, t, chain=p.chain, method="pinv", step=0.7, tol=1e-5, max_iter=100)
     assert v.ack == 1 and v.pose_by == "page" and v.answer["seq"] == 1
     np.testing.assert_allclose(v.answer["theta"], direct.pose.theta, atol=1e-12)
     assert v.answer["reason"] == direct.reason and v.answer["iterations"] == direct.iterations

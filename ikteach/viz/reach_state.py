@@ -18,7 +18,7 @@ import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any, Literal
+from typing import Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -50,7 +50,7 @@ def fmt_number(v: float) -> str:
     return f"{v:.4g}"
 
 
-def rule_name(method: str | Callable[..., Any]) -> str:
+def rule_name(method: str | Callable[..., Array]) -> str:
     """A method's name in the panel: the name itself, or a Python rule's ``__name__``."""
     return method if isinstance(method, str) else str(getattr(method, "__name__", "rule"))
 
@@ -101,7 +101,7 @@ class ReachState:
     box: tuple[Array, Array]
     size: float
     solve_kw: dict[str, object] = field(default_factory=dict)
-    rule: Callable[..., Any] | None = None
+    rule: Callable[..., Array] | None = None
     pose: Pose = field(init=False)
     result: IKResult | None = field(default=None, init=False)
     messages: dict[str, str] = field(default_factory=dict, init=False)
@@ -114,7 +114,7 @@ class ReachState:
     # -- construction ---------------------------------------------------------------------------
     @classmethod
     def build(cls, sk: Skeleton, pose: Pose | ArrayLike | None = None, start: str | None = "lowerback",
-              end: str | None = "rfingers", method: str | Callable[..., Any] = DEFAULT_METHOD, *,
+              end: str | None = "rfingers", method: str | Callable[..., Array] = DEFAULT_METHOD, *,
               target: ArrayLike | None = None,
               step: float = 1.0, lam: float = 0.1, tol: float = 1e-3, max_iter: int = 100,
               warm_start: bool = False, solve_kw: dict[str, object] | None = None) -> ReachState:
@@ -150,7 +150,7 @@ class ReachState:
         """The methods the panel offers: :data:`ikteach.METHODS`, and the Python rule's name."""
         return [*METHODS, *([rule_name(self.rule)] if self.rule is not None else [])]
 
-    def method_arg(self) -> str | Callable[..., Any]:
+    def method_arg(self) -> str | Callable[..., Array]:
         """What :func:`ikteach.solve` gets as ``method``: the name, or the Python rule itself."""
         m = self.settings.method
         return self.rule if self.rule is not None and m == rule_name(self.rule) else m

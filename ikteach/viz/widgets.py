@@ -113,7 +113,7 @@ class ReachPanel:
     """
 
     def __init__(self, sk: Skeleton, pose: Pose | ArrayLike | None = None, start: str | None = "lowerback",
-                 end: str | None = "rfingers", method: str | Callable[..., Any] = DEFAULT_METHOD, *,
+                 end: str | None = "rfingers", method: str | Callable[..., NDArray[np.float64]] = DEFAULT_METHOD, *,
                  target: ArrayLike | None = None,
                  step: float = 1.0, lam: float = 0.1, tol: float = 1e-3, max_iter: int = 100,
                  view: ViewName | None = None, live: bool | None = None, warm_start: bool | None = None,

@@ -97,8 +97,8 @@ def test_the_page_solves_what_ikteach_solves(pages: Any, page: Any, shoot: Any) 
     st = view.evaluate("e => { const s = e.__ikteach.st; return { t: s.cur, theta: s.result.theta, "
                        "theta0: s.result.theta0, reason: s.result.reason, it: s.result.iterations }; }")
     g = panel.settings
-    res = ikteach.solve(panel.sk, np.array(st["theta0"]), np.array(st["t"]), chain=panel.chain, method=g["method"],
-                        step=g["step"], tol=g["tol"], max_iter=g["max_iter"], lam=g["lam"])
+    kw = {**panel.state.solve_settings(), "tol": g["tol"], "max_iter": g["max_iter"]}  # step, λ where they apply
+    res = ikteach.solve(panel.sk, np.array(st["theta0"]), np.array(st["t"]), chain=panel.chain, **kw)
     assert (res.reason, res.iterations) == (st["reason"], st["it"])
     np.testing.assert_allclose(st["theta"], res.pose.theta, atol=1e-9)
     fields = C.read_readout(page)
