@@ -237,3 +237,10 @@ def test_cli_and_panel_run_fabrik(capsys) -> None:
                           live=False)
     panel.method_w.value = "fabrik"
     assert panel.result.method == "fabrik" and panel.result.success
+
+
+def test_the_page_solves_fabrik_itself() -> None:
+    from ikteach.viz.page_link import page_methods, why_kernel
+
+    assert {"ccd", "fabrik"} <= set(page_methods())  # ik.js runs it: the panel need not ask the kernel
+    assert why_kernel("fabrik", {}) == ""

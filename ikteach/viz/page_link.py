@@ -41,8 +41,8 @@ PAGE_OPTIONS = frozenset({"clamp_error", "clamp_angle", "stall_tol", "patience",
 
 @functools.cache
 def page_methods() -> tuple[str, ...]:
-    """The methods ik.js can run: the names of its ``RULES`` table, and ``ccd`` (read from the
-    file the package ships, the one the page runs)."""
+    """The methods ik.js can run: the names of its ``RULES`` table and of its ``JACOBIAN_FREE``
+    list (``ccd``, ``fabrik``; read from the file the package ships, the one the page runs)."""
     from .skeleton_view import view_asset
 
     try:
@@ -51,7 +51,9 @@ def page_methods() -> tuple[str, ...]:
         return ()
     m = re.search(r"export const RULES = \{(.*?)\n\};", text, re.S)
     rules = re.findall(r"^\s+(\w+): \{\s*fn:", m.group(1), re.M) if m else []
-    return (*rules, *(("ccd",) if 'method === "ccd"' in text else ()))
+    free = re.search(r"const JACOBIAN_FREE = \[(.*?)\];", text)
+    own = re.findall(r'"(\w+)"', free.group(1)) if free else []
+    return (*rules, *own)
 
 
 def why_kernel(method: str | Callable[..., Any], solve_kw: Mapping[str, object]) -> str:
