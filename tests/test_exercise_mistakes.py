@@ -62,7 +62,7 @@ def jac_report(sk, theta, chain):  # 2 and 3 together: the report's code
     return J
 
 
-def jac_local_axes(sk, theta, chain):  # 21: the report's listing, columns of the bone's own M
+def jac_local_axes(sk, theta, chain):  # 3: the report's listing, columns of the bone's own M
     fk = ikteach.forward_kinematics(sk, theta)
     e = fk.end_of(chain.end)
     pose = ikteach.Pose(sk, theta)
@@ -74,16 +74,16 @@ def jac_local_axes(sk, theta, chain):  # 21: the report's listing, columns of th
     return J
 
 
-def jac_float32(sk, theta, chain):  # 22
+def jac_float32(sk, theta, chain):  # 21
     return SH.chain_jacobian(sk, theta, chain).astype(np.float32)
 
 
-def pinv_float32(J, tol):  # 22: the report's MatrixXf
+def pinv_float32(J, tol):  # 21: the report's MatrixXf
     U, s, Vt = np.linalg.svd(J.astype(np.float32), full_matrices=False)
     return Vt.T @ np.diag([1 / x if x > tol else 0 for x in s]) @ U.T
 
 
-def pinv_float32_back(J, tol):  # 22, cast back to float64
+def pinv_float32_back(J, tol):  # 21, cast back to float64
     return pinv_float32(J, tol).astype(np.float64)
 
 
@@ -356,10 +356,10 @@ MISTAKES: list[Row] = [
     (PINV4, pinv_every_sigma, (18,), "set 1/σ to 0"),
     (LOOP, _loop("full"), (19,), "full steps"),
     (LOOP, _loop("entries"), (20,), "theta[chain.dof]"),
-    (JAC, jac_local_axes, (21,), "turned into the world"),
-    (JAC, jac_float32, (22,), "float32"),
-    (PINV, pinv_float32, (22,), "float32"),
-    (PINV, pinv_float32_back, (22,), "6 significant digits"),
+    (JAC, jac_local_axes, (3,), "turned into the world"),
+    (JAC, jac_float32, (21,), "float32"),
+    (PINV, pinv_float32, (21,), "float32"),
+    (PINV, pinv_float32_back, (21,), "6 significant digits"),
 ]
 
 
@@ -574,15 +574,21 @@ def _words(text: str) -> set[str]:
 
 @pytest.mark.filterwarnings("ignore::nbformat.validator.MissingIDFieldWarning")
 def test_notebook_11_labels_its_mistakes_with_the_catalogue_numbers() -> None:
-    """Every "N · label" of notebook 11's code and every "mistake N" of its text is a catalogue
-    mistake whose title shares a word with the label (the numbering cannot drift apart)."""
+    """Notebook 11 names mistakes by catalogue key (``mistake(key).number``), every key it uses
+    exists, every literal "N · label" of its code is a catalogue mistake whose title shares a word
+    with the label, and every "mistake N" of its text exists (the numbering cannot drift apart)."""
     import nbformat
 
     cells = nbformat.read(NOTEBOOK_10.with_name("11_homework_reproduced.ipynb"), as_version=4).cells
     code = "\n".join(c.source for c in cells if c.cell_type == "code")
     text = "\n".join(c.source for c in cells if c.cell_type == "markdown")
+    keys = set(re.findall(r'mistake\("(\w+)"\)', code))
+    for tup in re.findall(r"KEYS = \(([^)]*)\)", code):
+        keys |= set(re.findall(r'"(\w+)"', tup))
+    for key in keys:
+        CAT.mistake(key)
     labels = re.findall(r'"(\d+) · ([^"]+)"', code) + re.findall(r"'(\d+) · ([^']+)'", code)
-    assert labels
+    assert keys or labels, "notebook 11 names no mistake of the catalogue"
     for n, label in labels:
         m = CAT.mistake(int(n))
         assert _words(label) & _words(m.title + " " + m.symptom), (n, label, m.title)

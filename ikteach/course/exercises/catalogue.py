@@ -1,8 +1,9 @@
 """The course's numbered list of IK mistakes: one numbering for notebooks 10 and 11 and the checkers.
 
-Notebook 10 measures mistakes 1–7 (its sections carry these numbers), notebook 11 reads the homework
-report's code with them (its listing's axes are mistake 21, its text's mistake 3; float32 is 22), and
-every checker message that recognises a mistake starts with
+Notebook 10 measures mistakes 1–7 (its sections carry these numbers), notebook 11 looks its numbers up
+here by key (the homework report's axes are mistake 3 in two readings — the columns of the bone's own
+M in its listing, of its world rotation in its text — and its float32 is 21), and every checker
+message that recognises a mistake starts with
 its number and title (:func:`named`), so "mistake 3" means the same thing wherever a student meets
 it. :func:`mistakes_markdown` prints the list (or part of it) as a table for the notebooks.
 """
@@ -33,9 +34,9 @@ MISTAKES: tuple[Mistake, ...] = (
     Mistake(2, "bone_lever", "the bone's own vector as the lever arm",
             "a × (end_i − p_i) is the velocity of the bone's tip, right only for the last bone",
             "the lever arm runs from the pivot to the chain's end point: a_k × (e − p_i)"),
-    Mistake(3, "matrix_columns", "the columns of the rotation matrix as Euler axes",
-            "the column of each bone's first-applied angle is right, the others are wrong wherever an "
-            "earlier angle is non-zero",
+    Mistake(3, "matrix_columns", "the columns of a rotation matrix as Euler axes",
+            "columns of R = W_p·C·M: each bone's first-applied angle is right, the others wrong wherever "
+            "an earlier angle is non-zero; columns of the bone's own M: not even turned into the world",
             "a_z = G·e_z, a_y = G·Rz(γ)·e_y, a_x = G·Rz(γ)·Ry(β)·e_x (G = W_p·C)"),
     Mistake(4, "degrees", "degrees for radians",
             "each step moves π/180 (or 180/π) of the intended amount: 57 × too slow, or overshooting",
@@ -89,10 +90,7 @@ MISTAKES: tuple[Mistake, ...] = (
     Mistake(20, "wrong_entries", "the wrong entries of θ updated",
             "theta[:n] (the root's entries) moves instead of the chain's angles",
             "the chain's angles are theta[chain.dof]"),
-    Mistake(21, "local_axes", "the columns of the bone's own rotation M as axes",
-            "column rx/ry/rz of the local M = Rz·Ry·Rx, never turned into the world by G = W_p·C",
-            "a_z = G·e_z, a_y = G·Rz(γ)·e_y, a_x = G·Rz(γ)·Ry(β)·e_x (G = W_p·C)"),
-    Mistake(22, "float32", "single precision (float32)",
+    Mistake(21, "float32", "single precision (float32)",
             "about 7 significant digits: the numbers agree with the library's only to ~1e-7",
             "compute in float64 (NumPy's default, Python's float)"),
 )

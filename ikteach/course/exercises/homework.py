@@ -46,7 +46,7 @@ def poses() -> list[Array]:
 
 
 def single(raw: Any, what: str) -> None:
-    """A hint when the student's ``what`` came back in single precision (mistake 22, float32)."""
+    """A hint when the student's ``what`` came back in single precision (mistake 21, float32)."""
     if getattr(raw, "dtype", None) == np.float32:
         raise Hint(named("float32", f"your {what} is float32, about 7 significant digits, so it cannot "
                          "agree with the library's float64 to the last digit; compute in float64 (NumPy's "

@@ -4,7 +4,7 @@ One test decides and explains (:func:`.column_test.column_test`): a column is ri
 the library's to ``1e-10`` of its length, or when the whole matrix is a finite difference within its
 own truncation and round-off error (then the verdict says it was accepted as a numerical Jacobian).
 A rejected Jacobian is compared with the wrong Jacobians of the course's list of mistakes
-(:mod:`.catalogue`: 2, 3, 4, 7, 8, 14, 15, 16, 21, 22), else described by the columns that fail.
+(:mod:`.catalogue`: 2, 3, 4, 7, 8, 14, 15, 16, 21), else described by the columns that fail.
 """
 
 from __future__ import annotations
@@ -34,7 +34,7 @@ def wrong_jacobian(sk: Skeleton, theta: Array, chain: Chain, axes: str = "euler"
                    lever_to: str = "end") -> Array:
     """A Jacobian built with a chosen mistake, for diagnosis: ``axes`` ``"euler"`` (right),
     ``"R"`` (column rx/ry/rz of ``R = W_p C M``, mistake 3), ``"W"`` (of ``W_i = W_p C M C⁻¹``) or
-    ``"M"`` (of the local ``M``, 21) or ``"G"`` (of ``G = W_p C``, 3); ``pivot`` ``"own"``
+    ``"M"`` (of the local ``M``, 3 too) or ``"G"`` (of ``G = W_p C``, 3); ``pivot`` ``"own"``
     (right), ``"next"`` (the bone's end), ``"parent"`` (the parent's start) or ``"first"`` (the
     chain's first bone for all), mistake 15; ``lever_to`` ``"end"`` (``e``, right), ``"bone"`` (the
     bone's end, mistake 2) or ``"target"`` (the homework's target, 8)."""
@@ -95,7 +95,7 @@ def _candidates(sk: Skeleton, theta: Array, chain: Chain, J: Array) -> list[tupl
         (w(sk, theta, chain, "W"), named("matrix_columns", "your axes are columns of the bone's world "
                                          "rotation W_i = W_p·C·M·C⁻¹; the angles turn about their Euler axes "
                                          "in G = W_p·C: a_z = G·e_z, a_y = G·Rz(γ)·e_y, a_x = G·Rz(γ)·Ry(β)·e_x")),
-        (w(sk, theta, chain, "M"), named("local_axes", "your axes are columns of the bone's local rotation "
+        (w(sk, theta, chain, "M"), named("matrix_columns", "your axes are columns of the bone's local rotation "
                                          "M: they must be turned into the world by G = W_p·C and carry only the "
                                          "rotations applied after their angle: a_z = G·e_z, a_y = G·Rz(γ)·e_y, "
                                          "a_x = G·Rz(γ)·Ry(β)·e_x")),

@@ -3,7 +3,7 @@
 The cases come full-rank first (the homework's J and two made-up ones), then a J of rank 2 with
 ``σ = 1e-8 ≤ tol``: a formula right for any full-rank J — ``Jᵀ(JJᵀ)⁻¹``, or ``V Σ⁻¹ Uᵀ`` without
 the cut — passes the first three and breaks only there, and the message says so (mistakes 11 and
-18 of :mod:`.catalogue`). The other wrong pseudoinverses of the list (1, 5, 12, 13, 22) are matched by
+18 of :mod:`.catalogue`). The other wrong pseudoinverses of the list (1, 5, 12, 13, 21) are matched by
 their matrices, else by their symptoms (``J·J⁺`` a rotation; huge entries).
 """
 
