@@ -1,22 +1,30 @@
-"""Benchmark: what a person sees in Chromium — the browser view against today's matplotlib path, in one run.
+"""Benchmark: input → the new skeleton pose on screen, in Chromium — the page's solver, the kernel,
+and an instantly redrawn page (the floor), in one run.
 
-    python benchmarks/bench_view.py [--presses 30] [--data DIR] [--site-before DIR] [--site-after DIR]
+    python benchmarks/bench_view.py [--presses 30] [--seconds 3] [--json FILE] [--site DIR]
 
-For the course chain (``nycu_skeleton.asf`` × 0.4 + ``nycu_IK.amc``, when ``../shared/data`` has
-them) and the bundled humanoid, a Voilà server serves two one-cell pages: the reach panel with
-``view="browser"`` (three.js; the kernel sends bone end points) and with ``view="matplotlib",
-live=False`` (the kernel renders a PNG per change: the path the app used before). In the page:
+Three pages, each measured the same way:
 
-* **input → pixels changed**: a key press on the *target x* slider (the time of the ``keydown``
-  event) until the first animation frame whose pixels of the skeleton view differ (the WebGL canvas
-  read back, or the PNG decoded): median and p90 over ``--presses`` presses;
-* **updates per second while dragging**: the browser view's red ball dragged for 2 s (a mouse move
-  per frame): frames drawn and poses received from the kernel per second; the matplotlib path has
-  no ball: its slider dragged the same way (it updates on release: 0 while dragging);
-* **orbit frame rate**: frames drawn per second while the camera is dragged round, a pointer move
-  per animation frame, no pixel read-back (browser view; the matplotlib picture cannot be turned);
-* **page weight** of notebook 07's site page, before and after (``--site-before``/``--site-after``:
-  built sites; bytes of the page and of everything it loads).
+* **floor**: a page whose canvas is redrawn inside the input's own event handler (nothing to
+  compute): what this browser on this machine needs from an input to changed pixels at best;
+* **page**: the course's reach panel saved as a static page (the docs site's way: widget state,
+  the site's widget manager, the view's bundle) — ik.js solves each move in the page, no kernel;
+* **kernel**: the same panel in Voilà with the page's solver switched off (``page_solve`` set: the
+  fallback of a rule only Python has), so the kernel solves each move and sends the pose;
+* **page + kernel** (Voilà, the default panel): the page solves, the kernel repeats each solve;
+  reported: the page's input → pose, and the time until the kernel's answer arrived.
+
+Measured, with the target ball and its line hidden (so that the pixels are the skeleton's pose,
+not the ball):
+
+* **input → skeleton pixels**: a key press (ArrowRight/ArrowLeft on the view: the keyboard moves
+  the target) from the ``keydown`` event's time to the first animation frame whose pixels differ;
+  median and p90 over ``--presses``;
+* **poses per second while dragging**: a pointer move per animation frame for ``--seconds``, the
+  distinct skeleton pictures per second (and the kernel's answers per second).
+
+The course chain is used when ``../shared/data`` has the course files, the bundled humanoid
+otherwise. Timing lives here, not in the tests (the project's rule).
 """
 
 from __future__ import annotations
@@ -35,6 +43,7 @@ from pathlib import Path
 from typing import Any
 
 REPO = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO))
 DEFAULT_DATA = (REPO / ".." / "shared" / "data").resolve()
 ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
         "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage"]
@@ -43,57 +52,70 @@ CELL = """import ikteach
 cs = ikteach.course_setup()
 R = cs.chain.reach
 panel = ikteach.ReachPanel(cs.sk, cs.pose, start=cs.start, end=cs.end, target=cs.target, method="lm",
-                           lam=0.1 * R, tol=1e-4 * R, max_iter=200, {view})
+                           lam=0.1 * R, tol=1e-4 * R, max_iter=200)
 panel.solve()
-panel"""
+{extra}panel"""
+KERNEL_ONLY = 'panel.browser_view.page_solve = "bench_view: the kernel solves each move"\n'
 
-# In-page probes. `snap()` hashes the skeleton view's pixels (canvas read back / image drawn).
+FLOOR = """<!DOCTYPE html><html><head><meta charset="utf-8"><title>floor</title></head><body>
+<div class="ikteach-view"><div class="ikteach-view-canvas" tabindex="0">
+<canvas width="480" height="408" style="border:1px solid #ddd"></canvas></div></div>
+<script>
+  const host = document.querySelector('.ikteach-view-canvas'), c = host.querySelector('canvas');
+  const g = c.getContext('2d'); let k = 0;
+  const redraw = (x, y) => { k += 1; g.fillStyle = '#fff'; g.fillRect(0, 0, 480, 408);
+    g.fillStyle = `hsl(${(37 * k) % 360}, 60%, 45%)`; g.fillRect(x % 400, y % 330, 80, 80); };
+  redraw(0, 0);
+  host.addEventListener('keydown', (ev) => { ev.preventDefault(); redraw(11 * k, 7 * k); });
+  host.addEventListener('pointermove', (ev) => redraw(ev.clientX, ev.clientY));
+  host.closest('.ikteach-view').__ikteach = { targetScreen: () => { const r = c.getBoundingClientRect();
+    return { x: r.left + 240, y: r.top + 204 }; } };
+</script></body></html>"""
+
+# In-page probes: `snap()` hashes the view's canvas (the ball hidden: the skeleton only).
 PROBE = """
 window.__ik = {
-  el() {
-    return document.querySelector('.ikteach-view canvas') || document.querySelector('img.ikteach-skeleton');
+  el() { return document.querySelector('.ikteach-view canvas'); },
+  hideBall() {
+    const v = document.querySelector('.ikteach-view'), s = v && v.__ikteach && v.__ikteach.view;
+    if (s && s.target) { s.target.visible = false; s.gap.visible = false; s.draw('probe'); }
   },
   snap() {
     const el = this.el(); if (!el) return '';
-    const c = this.c || (this.c = document.createElement('canvas')); c.width = 96; c.height = 80;
+    const c = this.c || (this.c = document.createElement('canvas')); c.width = 120; c.height = 102;
     const g = c.getContext('2d', { willReadFrequently: true });
-    try { g.drawImage(el, 0, 0, 96, 80); } catch (e) { return ''; }
-    const d = g.getImageData(0, 0, 96, 80).data; let h = 0;
+    try { g.drawImage(el, 0, 0, 120, 102); } catch (e) { return ''; }
+    const d = g.getImageData(0, 0, 120, 102).data; let h = 0;
     for (let i = 0; i < d.length; i += 4) h = (h * 31 + d[i] + 7 * d[i + 1] + 13 * d[i + 2]) >>> 0;
     return h;
   },
-  // drive a drag from the page itself, one pointermove per animation frame (no driver round trip):
-  // press at (x, y) on `target`, move along (dx, dy) for `ms`, release; count frames drawn, pixel
-  // changes of the view and poses received from the kernel
-  drive(target, x, y, dx, dy, ms, look = true) {
+  // a drag driven from the page, one pointermove per animation frame: skeleton pictures per second
+  drive(ms) {
     return new Promise((resolve) => {
-      const v = document.querySelector('.ikteach-view');
-      const f0 = v ? +v.dataset.frames : 0, a0 = v ? +(v.dataset.ack || 0) : 0;
+      const v = document.querySelector('.ikteach-view'), host = v.querySelector('.ikteach-view-canvas');
+      const p = v.__ikteach.targetScreen(), x = p.x, y = p.y;
+      const a0 = +(v.dataset.ack || 0);
       let last = this.snap(), changes = 0;
       const opts = (px, py) => ({ bubbles: true, cancelable: true, clientX: px, clientY: py, pointerId: 1,
                                   pointerType: 'mouse', button: 0, buttons: 1, isPrimary: true });
-      target.dispatchEvent(new PointerEvent('pointerdown', opts(x, y)));
-      target.dispatchEvent(new MouseEvent('mousedown', opts(x, y)));
+      host.dispatchEvent(new PointerEvent('pointerdown', opts(x, y)));
       const t0 = performance.now();
       const tick = (now) => {
-        if (look) { const s = this.snap(); if (s !== last) { changes++; last = s; } }
-        const f = ((now - t0) % 1000) / 1000, px = x + dx * f, py = y + dy * f;
+        const s = this.snap(); if (s !== last) { changes++; last = s; }
+        const f = ((now - t0) % 2000) / 2000, w = Math.sin(2 * Math.PI * f);
         if (now - t0 < ms) {
-          target.dispatchEvent(new PointerEvent('pointermove', opts(px, py)));
-          document.dispatchEvent(new MouseEvent('mousemove', opts(px, py)));
+          host.dispatchEvent(new PointerEvent('pointermove', opts(x - 70 * w, y - 45 * w)));
           requestAnimationFrame(tick);
         } else {
-          target.dispatchEvent(new PointerEvent('pointerup', opts(px, py)));
-          document.dispatchEvent(new MouseEvent('mouseup', opts(px, py)));
+          host.dispatchEvent(new PointerEvent('pointerup', opts(x, y)));
           const el = (now - t0) / 1000;
-          resolve({ frames_per_s: ((v ? +v.dataset.frames : 0) - f0) / el, pixel_changes_per_s: changes / el,
-                    poses_per_s: ((v ? +(v.dataset.ack || 0) : 0) - a0) / el });
+          resolve({ poses_per_s: changes / el, answers_per_s: (+(v.dataset.ack || 0) - a0) / el });
         }
       };
       requestAnimationFrame(tick);
     });
   },
-  // resolve with ms from the key press (event time) to the first frame whose pixels changed
+  // ms from the key press (the event's time) to the first frame whose pixels changed
   latency(timeout) {
     return new Promise((resolve) => {
       const before = this.snap(); let t0 = null;
@@ -139,147 +161,157 @@ def stop(proc: subprocess.Popen[bytes]) -> None:
         os.killpg(proc.pid, signal.SIGKILL)
 
 
-def write_pages(folder: Path) -> None:
+def write_notebooks(folder: Path) -> None:
     import nbformat
 
-    for name, view in (("browser", 'view="browser"'), ("matplotlib", 'view="matplotlib", live=False')):
+    for name, extra in (("kernel", KERNEL_ONLY), ("both", "")):
         nb = nbformat.v4.new_notebook()
-        nb.cells = [nbformat.v4.new_code_cell(CELL.format(view=view))]
+        nb.cells = [nbformat.v4.new_code_cell(CELL.format(extra=extra))]
         nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
         nbformat.write(nb, folder / f"{name}.ipynb")
+
+
+def write_static(folder: Path) -> None:
+    """The floor page and the course panel saved as a static page (the site's way)."""
+    from tests.browser.static_page import site_panel, write_page
+
+    (folder / "floor").mkdir(parents=True)
+    (folder / "floor" / "index.html").write_text(FLOOR)
+    import ikteach
+
+    cs = ikteach.course_setup()
+    R = cs.chain.reach
+    panel = site_panel(cs.sk, cs.pose, start=cs.start, end=cs.end, target=cs.target, method="lm",
+                       lam=0.1 * R, tol=1e-4 * R, max_iter=200)
+    panel.solve()
+    write_page(panel, folder / "page", "bench_view: the page solves")
 
 
 def open_page(browser: Any, url: str) -> tuple[Any, Any]:
     ctx = browser.new_context(viewport={"width": 1280, "height": 1000})
     page = ctx.new_page()
     page.goto(url, wait_until="commit", timeout=180_000)
-    page.locator(".widget-slider .noUi-handle").first.wait_for(state="visible", timeout=180_000)
-    page.locator(".ikteach-readout .ikteach-iterations").first.wait_for(state="attached", timeout=180_000)
-    page.wait_for_timeout(1500)
+    page.locator(".ikteach-view canvas").first.wait_for(state="visible", timeout=180_000)
+    page.wait_for_timeout(2500)
     page.evaluate(PROBE)
+    page.evaluate("() => window.__ik.hideBall()")
+    page.locator(".ikteach-view").first.scroll_into_view_if_needed()
+    page.wait_for_timeout(500)
     return ctx, page
 
 
 def key_latency(page: Any, presses: int) -> list[float]:
-    handle = page.locator(".widget-slider:has(label:text-is('target x')) .noUi-handle").first
-    handle.focus()
+    host = page.locator(".ikteach-view-canvas").first
+    host.focus()
     out = []
     for k in range(presses):
         page.evaluate("() => { window.__ik_ready = false; window.__p = window.__ik.latency(5000); }")
         page.wait_for_function("() => window.__ik_ready === true")
-        handle.press("ArrowRight" if (k // 5) % 2 == 0 else "ArrowLeft")
+        host.press("ArrowRight" if (k // 5) % 2 == 0 else "ArrowLeft")
         ms = page.evaluate("() => window.__p")
         if ms is not None:
             out.append(float(ms))
-        page.wait_for_timeout(150)
+        page.wait_for_timeout(200)
     return out
 
 
-def drag_rate(page: Any, browser_view: bool, seconds: float = 2.0) -> dict[str, float]:
-    """Frames drawn, view changes and poses per second while dragging the ball (or the x slider)."""
-    if browser_view:
-        return dict(page.locator(".ikteach-view").first.evaluate(
-            """(v, ms) => { const p = v.__ikteach.targetScreen(), el = v.querySelector('.ikteach-view-canvas');
-                            return window.__ik.drive(el, p.x, p.y, -80, -50, ms); }""",
-            seconds * 1000))
-    return dict(page.locator(".widget-slider:has(label:text-is('target x')) .noUi-handle").first.evaluate(
-        """(h, ms) => { const r = h.getBoundingClientRect();
-                        return window.__ik.drive(h, r.x + r.width / 2, r.y + r.height / 2, 60, 0, ms); }""",
-        seconds * 1000))
-
-
-def orbit_fps(page: Any, seconds: float = 2.0) -> float:
-    """Frames drawn per second while the camera is dragged round (a move per animation frame)."""
-    r = page.locator(".ikteach-view").first.evaluate(
-        """(v, ms) => { const el = v.querySelector('canvas'), c = el.getBoundingClientRect();
-                        return window.__ik.drive(el, c.x + 8, c.y + c.height / 2, 200, 20, ms, false); }""",
-        seconds * 1000)
-    return float(r["frames_per_s"])
-
-
-def page_weight(browser: Any, site: Path | None) -> dict[str, float] | None:
-    if site is None or not (site / "notebooks" / "07_interactive_reaching.html").is_file():
-        return None
-    port = 18000 + os.getpid() % 1000
-    srv = subprocess.Popen([sys.executable, "-m", "http.server", str(port), "--bind", "127.0.0.1"], cwd=site,
-                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+def measure(browser: Any, url: str, presses: int, seconds: float) -> dict[str, Any]:
+    ctx, page = open_page(browser, url)
     try:
-        time.sleep(1.5)
-        ctx = browser.new_context()
-        page = ctx.new_page()
-        got: list[int] = []
-        page.on("response", lambda r: got.append(len(r.body())) if r.ok else None)
-        page.goto(f"http://127.0.0.1:{port}/notebooks/07_interactive_reaching.html", wait_until="networkidle")
+        lat = key_latency(page, presses)
+        page.wait_for_timeout(1000)
+        drag = dict(page.evaluate("(ms) => window.__ik.drive(ms)", seconds * 1000))
         page.wait_for_timeout(1500)
-        html = (site / "notebooks" / "07_interactive_reaching.html").stat().st_size
-        ctx.close()
-        return {"html_kb": html / 1024, "all_kb": sum(got) / 1024, "requests": len(got)}
+        kernel_ms = page.locator(".ikteach-view").first.get_attribute("data-kernel-ms")
     finally:
-        stop(srv)
+        ctx.close()
+    return {"n": len(lat), "median_ms": statistics.median(lat) if lat else None,
+            "p90_ms": percentile(lat, 0.9) if lat else None, **drag,
+            "last_kernel_answer_ms": float(kernel_ms) if kernel_ms else None}
 
 
-def run_chain(label: str, env: dict[str, str], browser: Any, presses: int) -> dict[str, Any]:
-    out: dict[str, Any] = {}
-    with tempfile.TemporaryDirectory(prefix="ikteach-bench-view-") as tmp:
-        write_pages(Path(tmp))
-        port = 19000 + os.getpid() % 500
-        srv = start_voila(Path(tmp), port, env)
-        try:
-            for name in ("browser", "matplotlib"):
-                ctx, page = open_page(browser, f"http://127.0.0.1:{port}/voila/render/{name}.ipynb")
-                lat = key_latency(page, presses)
-                res: dict[str, Any] = {"n": len(lat), "median_ms": statistics.median(lat) if lat else None,
-                                       "p90_ms": percentile(lat, 0.9) if lat else None}
-                res.update(drag_rate(page, name == "browser"))
-                if name == "browser":
-                    res["orbit_fps"] = orbit_fps(page)
-                out[name] = res
-                ctx.close()
-        finally:
-            stop(srv)
-    print(f"\n== {label}")
-    for name, r in out.items():
-        med, p90 = r["median_ms"] or float("nan"), r["p90_ms"] or float("nan")
-        print(f"  {name:10s} key->pixels median {med:6.1f} ms  p90 {p90:6.1f} ms"
-              f"  (n={r['n']})  drag: {r['pixel_changes_per_s']:5.1f} view changes/s, {r['poses_per_s']:5.1f} poses/s"
-              + (f"  orbit {r['orbit_fps']:5.1f} fps" if "orbit_fps" in r else ""))
-    b, m = out["browser"], out["matplotlib"]
-    if b["p90_ms"] and m["p90_ms"]:
-        print(f"  ratio matplotlib/browser: median {m['median_ms'] / b['median_ms']:.1f}x, "
-              f"p90 {m['p90_ms'] / b['p90_ms']:.1f}x")
+def confirm_latency(browser: Any, url: str, moves: int = 20) -> list[float]:
+    """Page + kernel: ms from a page solve's request to the kernel's answer, one move at a time."""
+    ctx, page = open_page(browser, url)
+    out = []
+    try:
+        host = page.locator(".ikteach-view-canvas").first
+        host.focus()
+        view = page.locator(".ikteach-view").first
+        for k in range(moves):
+            ack = int(view.get_attribute("data-ack") or 0)
+            host.press("ArrowUp" if (k // 5) % 2 == 0 else "ArrowDown")
+            deadline = time.monotonic() + 10
+            while int(view.get_attribute("data-ack") or 0) <= ack and time.monotonic() < deadline:
+                time.sleep(0.01)
+            ms = view.get_attribute("data-kernel-ms")
+            if ms:
+                out.append(float(ms))
+            page.wait_for_timeout(150)
+        disagree = view.get_attribute("data-disagree")
+        if disagree:
+            print("  the kernel disagreed with the page:", page.locator(".ikteach-view-status").first.inner_text())
+    finally:
+        ctx.close()
     return out
+
+
+def report(name: str, r: dict[str, Any], floor: dict[str, Any] | None) -> None:
+    med, p90 = r["median_ms"] or float("nan"), r["p90_ms"] or float("nan")
+    extra = f", {r['answers_per_s']:5.1f} kernel answers/s" if name != "floor" else ""
+    above = f"  (p90 {p90 - floor['p90_ms']:+6.1f} ms vs the floor)" if floor and floor["p90_ms"] else ""
+    print(f"  {name:14s} input -> skeleton pixels median {med:6.1f} ms  p90 {p90:6.1f} ms (n={r['n']}){above}"
+          f"   dragging: {r['poses_per_s']:5.1f} poses/s{extra}")
 
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--presses", type=int, default=30)
+    ap.add_argument("--seconds", type=float, default=3.0)
     ap.add_argument("--data", type=Path, default=DEFAULT_DATA)
-    ap.add_argument("--site-before", type=Path, default=None)
-    ap.add_argument("--site-after", type=Path, default=REPO / "docs" / "_build" / "html")
     ap.add_argument("--json", type=Path, default=None, help="also write the figures here")
     a = ap.parse_args()
     from playwright.sync_api import sync_playwright
 
-    base = {k: v for k, v in os.environ.items() if not k.startswith("IKTEACH_") and k != "MPLBACKEND"}
-    chains = [("bundled humanoid (lowerback -> rfingers)", base)]
+    from tests.browser.weigh import serve
+
+    env = {k: v for k, v in os.environ.items() if not k.startswith("IKTEACH_") and k != "MPLBACKEND"}
     asf, amc = a.data / "asf" / "nycu_skeleton.asf", a.data / "amc" / "nycu_IK.amc"
+    label = "bundled humanoid (lowerback -> rfingers)"
     if asf.is_file() and amc.is_file():
-        chains.insert(0, ("course chain: nycu_skeleton.asf x 0.4 + nycu_IK.amc (lowerback -> rfingers, 19 DOF)",
-                          {**base, "IKTEACH_ASF": str(asf), "IKTEACH_AMC": str(amc), "IKTEACH_SCALE": "0.4"}))
-    results: dict[str, Any] = {}
-    with sync_playwright() as pw:
+        env.update(IKTEACH_ASF=str(asf), IKTEACH_AMC=str(amc), IKTEACH_SCALE="0.4")
+        os.environ.update(IKTEACH_ASF=str(asf), IKTEACH_AMC=str(amc), IKTEACH_SCALE="0.4")
+        label = "course chain: nycu_skeleton.asf x 0.4 + nycu_IK.amc (lowerback -> rfingers)"
+    results: dict[str, Any] = {"chain": label}
+    with tempfile.TemporaryDirectory(prefix="ikteach-bench-view-") as tmp, sync_playwright() as pw:
+        root = Path(tmp)
+        write_static(root / "site")
+        write_notebooks(root)
         browser = pw.chromium.launch(executable_path=os.environ.get("IKTEACH_CHROMIUM", "/usr/bin/chromium"),
                                      headless=True, args=ARGS)
-        for label, env in chains:
-            results[label] = run_chain(label, env, browser, a.presses)
-        weights = {"before": page_weight(browser, a.site_before), "after": page_weight(browser, a.site_after)}
-        browser.close()
-    print("\n== notebook 07's site page")
-    for k, w in weights.items():
-        print(f"  {k:6s} " + ("(no site given)" if w is None else
-                              f"HTML {w['html_kb']:7.0f} KB, with everything it loads {w['all_kb']:7.0f} KB "
-                              f"in {w['requests']:.0f} requests"))
-    results["page_weight"] = weights
+        port = 19000 + os.getpid() % 500
+        voila = start_voila(root, port, env)
+        try:
+            with serve(root / "site") as url:
+                results["floor"] = measure(browser, url + "floor/", a.presses, a.seconds)
+                results["page"] = measure(browser, url + "page/", a.presses, a.seconds)
+            results["kernel"] = measure(browser, f"http://127.0.0.1:{port}/voila/render/kernel.ipynb",
+                                        a.presses, a.seconds)
+            results["page+kernel"] = measure(browser, f"http://127.0.0.1:{port}/voila/render/both.ipynb",
+                                             a.presses, a.seconds)
+            conf = confirm_latency(browser, f"http://127.0.0.1:{port}/voila/render/both.ipynb")
+            results["kernel_answer_ms"] = {"n": len(conf), "median": statistics.median(conf) if conf else None,
+                                           "p90": percentile(conf, 0.9) if conf else None}
+        finally:
+            stop(voila)
+            browser.close()
+    print(f"\n== {label}; load average {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
+    for name in ("floor", "page", "kernel", "page+kernel"):
+        report(name, results[name], None if name == "floor" else results["floor"])
+    c = results["kernel_answer_ms"]
+    if c["n"]:
+        print(f"  page+kernel: the kernel's answer to a page solve arrived after median {c['median']:.1f} ms, "
+              f"p90 {c['p90']:.1f} ms (n={c['n']}, one move at a time)")
     if a.json:
         a.json.write_text(json.dumps(results, indent=1))
     return 0

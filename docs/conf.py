@@ -151,7 +151,7 @@ napoleon_use_rtype = False
 html_theme = "sphinx_book_theme"
 html_title = "ikteach: inverse kinematics, step by step"
 html_static_path = ["_static"]
-# _templates/webpack-macros.html: the theme's macros without its Font Awesome JavaScript (1.5 MB, half
+# _templates/static/webpack-macros.html: the theme's macros without its Font Awesome JavaScript (1.5 MB, half
 # a text page's weight); the icons come from the Font Awesome web font its CSS already loads.
 templates_path = ["_templates"]
 html_css_files = ["ikteach.css"]

@@ -13,6 +13,10 @@
  *    that does not fit is typeset smaller until it does, but not below MIN_FONT_PX (the smallest
  *    text the site shows, as in its figures); a formula wider than that still scrolls. Again
  *    whenever the window changes size.
+ *
+ * 3. Scrolling by keyboard. A code block or output wider than the column scrolls sideways; it
+ *    gets a tab stop (tabindex 0) so that it can be scrolled with the arrow keys too (WCAG 2.1.1,
+ *    axe's scrollable-region-focusable). Again whenever the window changes size.
  */
 (() => {
   const MIN_FONT_PX = 10.5;
@@ -58,15 +62,23 @@
     }
   };
 
+  const tabScrollable = () => {
+    for (const el of document.querySelectorAll("pre, div.cell_output, div.math, div.output")) {
+      if (el.scrollWidth > el.clientWidth + 1 && !el.hasAttribute("tabindex")) el.setAttribute("tabindex", "0");
+    }
+  };
+
   let resizeTimer = 0;
   window.addEventListener("resize", () => {
     clearTimeout(resizeTimer);
-    resizeTimer = setTimeout(fitDisplayMaths, 100);
+    resizeTimer = setTimeout(() => { fitDisplayMaths(); tabScrollable(); }, 100);
   });
   if (document.readyState === "loading") {
-    document.addEventListener("DOMContentLoaded", () => { forwardToggles(); whenTypeset(); });
+    document.addEventListener("DOMContentLoaded", () => { forwardToggles(); whenTypeset(); tabScrollable(); });
   } else {
     forwardToggles();
     whenTypeset();
+    tabScrollable();
   }
+  window.addEventListener("load", tabScrollable);
 })();

@@ -134,6 +134,7 @@ def test_app_page_and_interaction(classroom: Server, page: Any, shoot: Any) -> N
     assert any(ro != ro_before for _, ro in seen), "the readout did not change during the drag"
     xs = float(page.locator(C.TARGET_READOUT.format(axis="x")).first.inner_text().replace("\u2212", "-"))
     assert abs(xs - panel.x.value) > 0.5 * panel.x.step, "the x slider did not follow the ball"
+    V.check_kernel_agrees(page)  # Voilà: the page solved each move, the kernel repeated them and agrees
 
     # orbit: the view turns, no message to the kernel
     V.check_orbit_stays_in_browser(page, frames, settle_ms=500)

@@ -91,6 +91,8 @@ def test_lab_slider_moves_the_skeleton(lab: Server, page: Any, shoot: Any) -> No
     before = V.pixels(page)
     V.drag_target(page, 50, -40, steps=5, during=during)
     assert len({before, *seen}) >= 5, f"the view changed in only {len(set(seen))} of 5 moves of the drag"
+    assert page.locator(V.VIEW).first.get_attribute("data-solver") == "page"
+    V.check_kernel_agrees(page)  # the page solved each move; the kernel repeated them and agrees
 
     # orbit: the view turns without a message to the kernel
     V.check_orbit_stays_in_browser(page, frames, settle_ms=800)

@@ -143,11 +143,16 @@ def test_every_control_changes_the_pose_or_the_readout(pages: Any, page: Any, sh
     assert view.evaluate("e => e.__ikteach.settings().limits") is True
     changed(page, view, typed("step", "0.2"), "step 0.2")
     changed(page, view, key("ArrowLeft"), "a target move")
+
     def button(name: str) -> Any:
         return lambda: page.locator(f"button.widget-button:has-text('{name}')").first.click()
 
+    button("reset")()  # back to the start pose, away from the target
+    V.wait(lambda: "reset to the start pose" in page.locator(C.READOUT).first.inner_text(), 10, "the reset")
     changed(page, view, button("1 iteration"), "1 iteration")
+    assert C.read_readout(page)["iterations"] == "1"
     changed(page, view, button("solve"), "solve")
+    assert int(C.read_readout(page)["iterations"]) > 1
     # play: the view steps through the iterations of the last solve (compare mode: from the start)
     page.locator(".widget-checkbox:has-text('warm start') input").first.uncheck()
     page.locator(C.METHOD_SELECT).first.select_option(label="transpose")
@@ -236,3 +241,20 @@ def test_the_panel_passes_the_accessibility_audit(pages: Any, page: Any) -> None
     bad = axe.failing(axe.audit(page))
     assert bad == [], axe.summary(bad)
 
+
+
+def test_the_page_at_390px(pages: Any, browser: Any, shoot: Any) -> None:
+    url, _panel = pages
+    context = browser.new_context(viewport={"width": 390, "height": 844}, device_scale_factor=2,
+                                  is_mobile=True, has_touch=True)
+    try:
+        page = context.new_page()
+        view = open_page(page, url + "course/")
+        changed(page, view, lambda: view.evaluate("e => { const t = e.__ikteach.st.cur; "
+                                                  "e.__ikteach.moveTo([t[0] - 0.03, t[1] + 0.02, t[2]]); }"),
+                "a move on a phone")
+        shoot(page, "page-solver-390px", full_page=True)
+        problems = V.cut_or_hidden(page, C.PANEL)
+        assert problems == [], f"at 390 px: {problems}"
+    finally:
+        context.close()

@@ -111,3 +111,14 @@ def cut_or_hidden(page: Any, root: str) -> list[str]:
           }
           return out;
         }""", root))
+
+
+def check_kernel_agrees(page: Any, timeout: float = 30) -> None:
+    """With a kernel: the page solved, the kernel answered its last request, and the two poses agree
+    (the view shows a disagreement as an error: ``data-disagree``)."""
+    view = page.locator(VIEW).first
+    wait(lambda: view.get_attribute("data-kernel-diff") is not None, timeout, "the kernel's answer to a page solve")
+    page.wait_for_timeout(1500)  # the last answers
+    status = page.locator(".ikteach-view-status").first.inner_text()
+    assert not view.get_attribute("data-disagree"), f"the kernel disagrees with the page: {status}"
+    assert float(view.get_attribute("data-kernel-diff") or "inf") <= 1e-9, status

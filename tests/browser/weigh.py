@@ -78,8 +78,9 @@ class Weight:
                 f"{self.requests} requests; largest: {big}")
 
 
-def weigh(browser: Any, url: str, settle_ms: int = 1500) -> Weight:
-    """Load ``url`` in a fresh context (empty cache) and count what it loads."""
+def weigh(browser: Any, url: str, settle_ms: int = 1500, wait_for: str | None = ".ikteach-view canvas") -> Weight:
+    """Load ``url`` in a fresh context (empty cache) and count what it loads; a page with saved
+    widgets is counted once ``wait_for`` (the reach view's canvas) is drawn."""
     ctx = browser.new_context(viewport={"width": 1280, "height": 900})
     page = ctx.new_page()
     got: list[tuple[str, int, int]] = []
@@ -98,6 +99,8 @@ def weigh(browser: Any, url: str, settle_ms: int = 1500) -> Weight:
     page.on("requestfinished", on_done)
     page.goto(url, wait_until="networkidle")
     page.mouse.wheel(0, 100000)  # lazy images, widgets out of view
+    if wait_for and page.locator("script[type='application/vnd.jupyter.widget-state+json']").count():
+        page.locator(wait_for).first.wait_for(state="attached", timeout=60_000)
     page.wait_for_timeout(settle_ms)
     page.wait_for_load_state("networkidle")
     ctx.close()

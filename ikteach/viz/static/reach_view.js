@@ -276,7 +276,7 @@ function render({ model, el }) {
     st.points = r.points;
     view.setPose(r.points);
     view.setTarget(t);
-    view.draw("pose");
+    view.draw("pose", true);  // in this animation frame: the new pose is on screen with it
     const note = fromStart ? COMPARE_MODE_NOTE : "";
     writeResult(r, note);
     showMessages();

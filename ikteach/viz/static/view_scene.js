@@ -159,19 +159,27 @@ export class SkeletonScene {
     this.ellipsoid.matrix.copy(m);
   }
 
-  // Render on the next animation frame (several changes in one frame draw once).
-  draw(why) {
+  // Render on the next animation frame (several changes in one frame draw once); `now`: render at
+  // once (the caller runs in an animation frame already: the page's solve), and not again.
+  draw(why, now = false) {
     this.why = why;
+    if (now) {
+      this.renderNow();
+      return;
+    }
     if (this.pending) return;
     this.pending = true;
-    requestAnimationFrame(() => {
-      this.pending = false;
-      this.renderer.render(this.scene, this.camera);
-      this.frames += 1;
-      const root = this.host.closest(".ikteach-view") || this.host;
-      root.dataset.frames = String(this.frames);
-      root.dispatchEvent(new CustomEvent("ikteach-rendered", { detail: { why: this.why, t: performance.now() } }));
-    });
+    this.raf = requestAnimationFrame(() => this.renderNow());
+  }
+
+  renderNow() {
+    if (this.pending) cancelAnimationFrame(this.raf);
+    this.pending = false;
+    this.renderer.render(this.scene, this.camera);
+    this.frames += 1;
+    const root = this.host.closest(".ikteach-view") || this.host;
+    root.dataset.frames = String(this.frames);
+    root.dispatchEvent(new CustomEvent("ikteach-rendered", { detail: { why: this.why, t: performance.now() } }));
   }
 
   // The point under the pointer in the plane facing the camera through `through`, or null.
