@@ -28,7 +28,7 @@ from .linesearch import Armijo
 from .params import did_you_mean
 from .problem import IKProblem
 from .registry import Method, MethodSetting, all_param_names, method
-from .step import JacobianFn, JacobianStep, Step
+from .step import JacobianFn, JacobianStep, Step, phi_of
 from .stopping import StopRule, stop_rule
 
 STOP_KEYS = tuple(f.name for f in dataclasses.fields(StopRule))
@@ -150,6 +150,8 @@ def make_step(problem: IKProblem, setting: MethodSetting, stepping: Stepping) ->
     if m.rule is None:
         assert m.stepper is not None
         return m.stepper(problem, kw)
+    if kw.get("phi") is not None:
+        phi_of(kw["phi"], problem.chain.n_dof, "phi")
     secondary = cast("Callable[[NDArray[np.float64]], NDArray[np.float64]] | None", kw.pop("secondary", None))
     return JacobianStep(problem, m.rule, kw, step=float(stepping.step), clamp_error=stepping.clamp_error,
                         clamp_angle=stepping.clamp_angle, secondary=secondary, jacobian=stepping.jacobian,

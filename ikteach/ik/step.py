@@ -25,7 +25,7 @@ from typing import Protocol
 import numpy as np
 from numpy.typing import NDArray
 
-from ..errors import ParameterError
+from ..errors import ParameterError, PoseError
 from ..kinematics.chain import Chain
 from ..model.skeleton import Skeleton
 from .linesearch import Armijo
@@ -87,7 +87,11 @@ class JacobianStep:
     def __call__(self, q: list[float], e: list[float], err: float, J: Rows | None) -> tuple[list[float], float, float]:
         if self.jacobian is not None:
             p = self.problem
-            J = np.asarray(self.jacobian(p.skeleton, p.kinematics.full_theta(q), p.chain), dtype=float).tolist()
+            Ju = np.asarray(self.jacobian(p.skeleton, p.kinematics.full_theta(q), p.chain), dtype=float)
+            if Ju.shape != (len(e), len(q)):
+                raise ParameterError(f"your jacobian returned J of shape {Ju.shape}; expected {(len(e), len(q))} "
+                                     "(3 rows per effector, one column per chain DOF)")
+            J = Ju.tolist()
         assert J is not None
         ce = self.clamp_error
         e_rule = e if ce is None or err <= ce else [v * (ce / err) for v in e]
@@ -125,8 +129,8 @@ class JacobianStep:
     def delta(self, J: Rows, e: list[float], q: list[float]) -> list[float]:
         """``Δθ = rule(J, e, **params)`` by the rule itself, on NumPy arrays, as floats (``phi =
         secondary(q)`` given to the rule too)."""
-        kw = self.params if self.secondary is None else {**self.params, "phi": np.asarray(self.secondary(np.array(q)),
-                                                                                           dtype=float)}
+        kw = self.params if self.secondary is None else {**self.params, "phi": phi_of(self.secondary(np.array(q)),
+                                                                                       len(q), "secondary returned φ")}
         try:
             out = np.asarray(self.rule(np.asarray(J, dtype=float), np.array(e), **kw), dtype=float)
         except (SingularJacobianError, np.linalg.LinAlgError) as exc:
@@ -153,6 +157,14 @@ class JacobianStep:
             q_new = _clip(q_new, self.lo, self.hi)
         x, _ = self.problem.kinematics.point_rows(q_new, jac=False)
         return math.hypot(*[a - b for a, b in zip(self.target, x, strict=True)])
+
+
+def phi_of(phi: object, n: int, what: str) -> Array:
+    """``φ`` as ``n`` floats (radians, one per chain DOF), or a :class:`~ikteach.errors.PoseError`."""
+    a = np.asarray(phi, dtype=float)
+    if a.shape != (n,):
+        raise PoseError(f"{what} of shape {a.shape}; the chain has {n} DOF, so expected ({n},)")
+    return a
 
 
 def _finite(dq: list[float]) -> list[float]:
