@@ -35,7 +35,9 @@
   };
 
   const fitDisplayMaths = () => {
-    for (const box of document.querySelectorAll("div.math mjx-container[display='true']")) {
+    // display maths: a div.math block, or a $$ … $$ that myst-nb left inside a paragraph (span.math)
+    for (const box of document.querySelectorAll("div.math mjx-container[display='true'], "
+                                                + "span.math mjx-container[display='true']")) {
       // MathJax sets its own font-size (in %, to match the text's x-height): scale from that.
       if (box.dataset.ikteachFontSize === undefined) {
         box.dataset.ikteachFontSize = box.style.fontSize;
@@ -57,7 +59,7 @@
     const mj = window.MathJax;
     if (mj && mj.startup && mj.startup.promise) {
       mj.startup.promise.then(fitDisplayMaths);
-    } else if (document.querySelector("div.math")) {
+    } else if (document.querySelector("div.math, span.math")) {
       setTimeout(whenTypeset, 100);
     }
   };
