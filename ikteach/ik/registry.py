@@ -132,6 +132,10 @@ def unknown_method(name: object, known: Iterable[str]) -> str:
     return f"unknown method {name!r}; {close}choose one of {', '.join(names)}"
 
 
+_BARE: dict[str, MethodSetting] = {}
+"""``method(name)`` without parameters, by name (frozen, so shared; emptied by :func:`register`)."""
+
+
 def register(m: Method, *, replace: bool = False) -> Method:
     """Add ``m`` to :data:`REGISTRY` (with its colour, when it has none) and return it as stored."""
     if m.name in REGISTRY._methods and not replace:
@@ -140,12 +144,14 @@ def register(m: Method, *, replace: bool = False) -> Method:
         i = list(REGISTRY._methods).index(m.name) if m.name in REGISTRY._methods else len(REGISTRY._methods)
         m = dataclasses.replace(m, colour=colour_of(i))
     REGISTRY._methods[m.name] = m
+    _BARE.clear()
     return m
 
 
 def unregister(name: str) -> None:
     """Remove the method ``name`` (a test's throw-away method, say)."""
     REGISTRY._methods.pop(name, None)
+    _BARE.clear()
 
 
 class _Solvers(Mapping[str, Rule]):
@@ -262,6 +268,11 @@ def method(name: str | Method | MethodSetting | Callable[..., object], **params:
     closest known one), another method's parameter (naming the methods that take it), or a value
     out of bounds (with the bounds and the unit).
     """
+    if not params and isinstance(name, str):  # the common case, once per solve: a name alone
+        bare = _BARE.get(name)
+        if bare is None:
+            bare = _BARE[name] = MethodSetting(REGISTRY[name])
+        return bare
     given = {k: v for k, v in params.items() if v is not None}
     if isinstance(name, MethodSetting):
         base, m = name.params, name.method
