@@ -58,21 +58,24 @@ export class PageSolver {
 
   // Solve for `t` from `theta0` with `s` (the settings, Python's keyword names): ikteach.solve's
   // result as a plain record (theta: every DOF; points: the joint points, flat).
-  solve(t, theta0, s, maxIter) {
+  solve(t, theta0, s, maxIter, record = false) {
     const opts = { method: s.method, step: s.step, lam: s.lam, tol: s.tol, max_iter: maxIter ?? s.max_iter,
-                   limits: !!s.limits, pose: theta0, record_poses: true, ...(s.extra || {}) };
+                   limits: !!s.limits, pose: theta0, record_poses: record, ...(s.extra || {}) };
     const t0 = performance.now();
     const r = IK.solve(this.model, t, opts);
     const ms = performance.now() - t0;
     const theta = Array.from(r.theta);
     if (!theta.every(Number.isFinite)) throw new Error("the solve produced a non-finite pose");
     return { theta, theta0: Array.from(theta0), points: flat(r.points), reason: r.reason, iterations: r.iterations,
-             errors: Array.from(r.errors || []), error: r.error, method: r.method || s.method, ms, poses: r.poses || null };
+             errors: Array.from(r.errors || []), error: r.error, method: r.method || s.method, ms, poses: r.poses || null,
+             input: { t, s, maxIter } };
   }
 
-  // The joint points of every recorded iteration of `r` (a clip for *play*), flat per frame.
+  // The joint points of every iteration of `r` (a clip for *play*), flat per frame: the same solve
+  // again, recording its poses (a drag does not record them).
   clip(r) {
-    return (r.poses || []).map((q) => {
+    const again = r.poses ? r : this.solve(r.input.t, r.theta0, r.input.s, r.input.maxIter, true);
+    return (again.poses || []).map((q) => {
       const th = r.theta0.slice();
       this.dof.forEach((k, c) => { th[k] = q[c]; });
       return flat(IK.jointPoints(this.model, th));
@@ -286,7 +289,20 @@ function render({ model, el }) {
     writeStatus();
   }
 
+  // The readout and the curve of a solve: at once, or while a drag goes on every 100 ms at most
+  // (the pose follows every frame; the text need not, and a screen reader would not keep up).
+  let textTimer = 0, textLast = 0, textNext = null;
   function writeResult(r, note) {
+    textNext = [r, note];
+    const wait = dragging ? 100 - (performance.now() - textLast) : 0;
+    if (wait <= 0) { clearTimeout(textTimer); textTimer = 0; flushResult(); }
+    else if (!textTimer) textTimer = setTimeout(() => { textTimer = 0; flushResult(); }, wait);
+  }
+  function flushResult() {
+    if (!textNext) return;
+    const [r, note] = textNext;
+    textNext = null;
+    textLast = performance.now();
     const parts = [["iterations", String(r.iterations)], ["error", fmtNumber(r.error)], ["reason", String(r.reason)],
                    ["method", r.method], ["time", `${r.ms.toFixed(1)} ms`]];
     setWidget("readout", "value", readoutHtml(parts, note));
@@ -442,7 +458,7 @@ function render({ model, el }) {
   }
 
   // -- dragging the target in the plane facing the camera
-  let dragging = null, dragRaf = 0, dragEv = null;
+  let dragging = null;
   const moveTo = (t) => {
     const a = Array.from(t || [], Number);
     if (a.length !== 3 || !a.every(Number.isFinite)) {  // not three numbers: say so, keep the pose
@@ -473,6 +489,7 @@ function render({ model, el }) {
     dragging = null;
     view.controls.enabled = true;
     root.dataset.dragging = "";
+    if (textTimer) { clearTimeout(textTimer); textTimer = 0; flushResult(); }  // the last solve's text now
     try { host.releasePointerCapture(ev.pointerId); } catch (e) { /* already released */ }
   };
   host.addEventListener("pointerup", endDrag);
