@@ -125,3 +125,21 @@ def test_max_iter_1_steps_once_on_arrays_too() -> None:
     assert rule.at_start_many(np.array([1.0, 1e-9]), np.array([True, False])).tolist() == [S.GO_ON, "converged"]
     rule0 = S.StopRule(max_iter=0)
     assert rule0.at_start_many(np.array([1.0, 1.0]), np.array([True, False])).tolist() == ["unreachable", "max_iter"]
+
+
+def test_zero_stall_and_progress_tolerances_are_settings_and_a_still_pose_at_0_stalls() -> None:
+    rule = S.StopRule(stall_tol=0.0, progress_tol=0.0, max_iter=50)
+    q = np.zeros((2, 3))
+    many = rule.after_step_many(np.array([0.5, 0.5]), 3, np.array([np.inf, np.inf]), np.array([-np.inf, -np.inf]),
+                                np.array([False, False]), np.array([0, 0]), np.array([0.0, 1e-300]), q,
+                                np.array([False, False]), np.array([1.0, 1.0]))
+    assert many.tolist() == ["stalled", S.GO_ON]
+
+
+def test_the_stall_scale_on_arrays_is_1_plus_theta() -> None:
+    rule = S.StopRule(max_iter=50)
+    moved = np.array([0.75e-12, 1.5e-12])
+    many = rule.after_step_many(np.array([0.5, 0.5]), 3, np.array([np.inf, np.inf]), np.array([-np.inf, -np.inf]),
+                                np.array([False, False]), np.array([0, 0]), moved, np.zeros((2, 3)),
+                                np.array([False, False]), np.array([1.0, 1.0]))
+    assert many.tolist() == ["stalled", S.GO_ON]
