@@ -22,10 +22,10 @@ from ikteach.ik import stopping as S
 
 
 def test_a_rule_shows_its_functions_docstring_and_a_nameless_one_is_custom() -> None:
-    assert R.SOLVERS["dls"].__doc__ == R.dls.fn.__doc__ and "Damped least squares" in R.SOLVERS["dls"].__doc__
+    assert ik.SOLVERS["dls"].__doc__ == R.dls.fn.__doc__ and "Damped least squares" in ik.SOLVERS["dls"].__doc__
     nameless = functools.partial(R.dls.fn, lam=0.2)
     assert R.as_rule(nameless).name == "custom"
-    assert R.as_rule(R.SOLVERS["lm"]) is R.SOLVERS["lm"]
+    assert R.as_rule(ik.SOLVERS["lm"]) is ik.SOLVERS["lm"]
     made = R.rule("mine", R.dls_damping)(R.dls.fn)
     assert (made.name, made.fn, made.damping, made.damped) == ("mine", R.dls.fn, R.dls_damping, True)
     assert not R.as_rule(nameless).damped
@@ -62,7 +62,7 @@ def _first_step(method: str, d: float) -> None:
                                            ("lm_chan", lambda e2: 1.0 * 0.5 * e2)])
 def test_the_damped_rules_first_step_with_their_default_damping(method: str, d) -> None:
     _first_step(method, d)
-    assert R.SOLVERS[method].damping is not None
+    assert ik.SOLVERS[method].damping is not None
 
 
 # -- stopping: the limit band's edges, the settings' checks -------------------------------------------
