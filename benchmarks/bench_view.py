@@ -18,10 +18,14 @@ Measured, with the target ball and its line hidden (so that the pixels are the s
 not the ball):
 
 * **input → skeleton pixels**: a key press (ArrowRight/ArrowLeft on the view: the keyboard moves
-  the target) from the ``keydown`` event's time to the first animation frame whose pixels differ;
+  the target) from the ``keydown`` event's time to the first frame the view renders with the new
+  pose (its ``ikteach-rendered`` event; the pixels are then checked to differ from before); the
+  floor, a 2D canvas, is polled by its pixels every frame instead (reading a WebGL canvas back
+  costs ~35 ms a frame on this machine, which would be measured instead of the view);
   median and p90 over ``--presses``;
 * **poses per second while dragging**: a pointer move per animation frame for ``--seconds``, the
-  distinct skeleton pictures per second (and the kernel's answers per second).
+  frames rendered with a new pose per second (the floor: pixel changes), and the kernel's answers
+  per second.
 
 The course chain is used when ``../shared/data`` has the course files, the bundled humanoid
 otherwise. Timing lives here, not in the tests (the project's rule).
@@ -89,42 +93,57 @@ window.__ik = {
     for (let i = 0; i < d.length; i += 4) h = (h * 31 + d[i] + 7 * d[i + 1] + 13 * d[i + 2]) >>> 0;
     return h;
   },
-  // a drag driven from the page, one pointermove per animation frame: skeleton pictures per second
+  // the view's own frames with a new pose (the 'ikteach-rendered' event, why "pose"); the floor page
+  // has none: it is polled by pixels (a 2D canvas reads back in well under a millisecond, a WebGL
+  // canvas in tens of ms here: polling the view's pixels every frame would measure the read-back)
+  hasEvents() { const v = document.querySelector('.ikteach-view'); return !!(v && v.__ikteach && v.__ikteach.view); },
+  // a drag driven from the page, one pointermove per animation frame: new skeleton poses per second
   drive(ms) {
     return new Promise((resolve) => {
       const v = document.querySelector('.ikteach-view'), host = v.querySelector('.ikteach-view-canvas');
       const p = v.__ikteach.targetScreen(), x = p.x, y = p.y;
-      const a0 = +(v.dataset.ack || 0);
-      let last = this.snap(), changes = 0;
+      const a0 = +(v.dataset.ack || 0), events = this.hasEvents(), first = this.snap();
+      let last = first, changes = 0;
+      const onFrame = (ev) => { if (ev.detail.why === 'pose') changes++; };
+      if (events) v.addEventListener('ikteach-rendered', onFrame);
       const opts = (px, py) => ({ bubbles: true, cancelable: true, clientX: px, clientY: py, pointerId: 1,
                                   pointerType: 'mouse', button: 0, buttons: 1, isPrimary: true });
       host.dispatchEvent(new PointerEvent('pointerdown', opts(x, y)));
       const t0 = performance.now();
       const tick = (now) => {
-        const s = this.snap(); if (s !== last) { changes++; last = s; }
+        if (!events) { const s = this.snap(); if (s !== last) { changes++; last = s; } }
         const f = ((now - t0) % 2000) / 2000, w = Math.sin(2 * Math.PI * f);
         if (now - t0 < ms) {
           host.dispatchEvent(new PointerEvent('pointermove', opts(x - 70 * w, y - 45 * w)));
           requestAnimationFrame(tick);
         } else {
           host.dispatchEvent(new PointerEvent('pointerup', opts(x, y)));
+          v.removeEventListener('ikteach-rendered', onFrame);
           const el = (now - t0) / 1000;
-          resolve({ poses_per_s: changes / el, answers_per_s: (+(v.dataset.ack || 0) - a0) / el });
+          resolve({ poses_per_s: changes / el, answers_per_s: (+(v.dataset.ack || 0) - a0) / el,
+                    pixels_changed: this.snap() !== first });
         }
       };
       requestAnimationFrame(tick);
     });
   },
-  // ms from the key press (the event's time) to the first frame whose pixels changed
+  // ms from the key press (the event's time) to the first frame with the new pose (the view's
+  // frame event; its pixels checked different once, after) or whose pixels changed (the floor)
   latency(timeout) {
     return new Promise((resolve) => {
-      const before = this.snap(); let t0 = null;
+      const v = document.querySelector('.ikteach-view'), events = this.hasEvents();
+      const before = this.snap(); let t0 = null, done = false;
+      const finish = (ms) => { if (done) return; done = true; v.removeEventListener('ikteach-rendered', onFrame);
+                               resolve(ms === null || this.snap() === before ? null : ms); };
+      const onFrame = (ev) => { if (t0 !== null && ev.detail.why === 'pose') finish(ev.detail.t - t0); };
       const onKey = (ev) => { t0 = ev.timeStamp; document.removeEventListener('keydown', onKey, true); };
       document.addEventListener('keydown', onKey, true);
+      if (events) v.addEventListener('ikteach-rendered', onFrame);
       const start = performance.now();
       const tick = (now) => {
-        if (t0 !== null && this.snap() !== before) return resolve(now - t0);
-        if (performance.now() - start > timeout) return resolve(null);
+        if (done) return;
+        if (!events && t0 !== null && this.snap() !== before) return finish(now - t0);
+        if (performance.now() - start > timeout) return finish(null);
         requestAnimationFrame(tick);
       };
       requestAnimationFrame(tick);
