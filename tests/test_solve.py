@@ -212,3 +212,26 @@ def test_limits_reason_and_bounds() -> None:
     assert np.all(q >= ch.lower) and np.all(q <= ch.upper)
     free = ik.solve(arm, None, (0.2, 0.5, 0.3), ch, method="lm")
     assert free.success
+
+
+def test_a_users_jacobian_of_another_layout_needs_a_rule_of_the_users_own() -> None:
+    """A user's ``jacobian=`` with more columns than the chain has DOF is refused for a library rule
+    (it would solve for DOF that do not exist), and accepted for the user's own rule whose Δθ has one
+    entry per chain DOF (notebook 10's mistake 7: three columns per bone, then the real ones kept)."""
+    sk, motion = ik.load_default()
+    pose = motion.pose(0)
+    chain = ik.Chain(sk, start="lowerback", end="rfingers")
+    t = ik.forward_kinematics(sk, pose).end_of("rfingers") + [0.05, 0.05, 0.0]
+
+    def wide(sk_: object, theta: object, chain_: object) -> np.ndarray:
+        J = ik.jacobian(sk, ik.Pose(sk, np.asarray(theta)), chain)
+        return np.hstack([J, np.zeros((3, 2))])
+
+    with pytest.raises(ik.ParameterError, match="shape"):
+        ik.solve(sk, pose, t, chain=chain, method="pinv", jacobian=wide)
+
+    def keep_real(J: np.ndarray, e: np.ndarray, **_: object) -> np.ndarray:
+        return np.linalg.pinv(J)[: chain.n_dof] @ e
+
+    res = ik.solve(sk, pose, t, chain=chain, method=keep_real, jacobian=wide, step=0.5, max_iter=200)
+    assert res.success, res

@@ -51,6 +51,7 @@ class Rule:
     name: str
     fn: Callable[..., Array]
     damping: Callable[..., FloatOrArray] | None = None
+    own: bool = False  # a user's function (as_rule): it may read a J of its own column layout
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "__doc__", self.fn.__doc__)  # help(SOLVERS["dls"]) shows the equation
@@ -69,7 +70,7 @@ def as_rule(fn: Callable[..., Array] | Rule) -> Rule:
     nothing about its formula); a :class:`Rule` is returned as it is."""
     if isinstance(fn, Rule):
         return fn
-    return Rule(getattr(fn, "__name__", "custom"), fn)
+    return Rule(getattr(fn, "__name__", "custom"), fn, own=True)
 
 
 def rule(name: str, damping: Callable[..., FloatOrArray] | None = None) -> Callable[[Callable[..., Array]], Rule]:

@@ -88,7 +88,11 @@ class JacobianStep:
         if self.jacobian is not None:
             p = self.problem
             Ju = np.asarray(self.jacobian(p.skeleton, p.kinematics.full_theta(q), p.chain), dtype=float)
-            if Ju.shape != (len(e), len(q)):
+            # a library rule needs one column per chain DOF; a rule of the user's own may read a J of
+            # its own layout (notebook 10's mistake 7: three columns per bone), as long as its Δθ
+            # has one entry per chain DOF (checked in delta) and no line search multiplies J Δθ
+            own_layout = self.rule.own and self.search is None and Ju.ndim == 2 and Ju.shape[0] == len(e)
+            if Ju.shape != (len(e), len(q)) and not own_layout:
                 raise ParameterError(f"your jacobian returned J of shape {Ju.shape}; expected {(len(e), len(q))} "
                                      "(3 rows per effector, one column per chain DOF)")
             J = Ju.tolist()
