@@ -550,7 +550,8 @@ class Command:
 COMMANDS: dict[str, Command] = {
     "info": Command("bones, DOF, frames, units, bounding box and hierarchy", _args_info, _cmd_info),
     "fk": Command("forward kinematics: every bone's end point for one frame", _args_fk, _cmd_fk),
-    "app": Command("the classroom app: the reach panel as a page, served by Voila (Ctrl-C stops it)",
+    "app": Command("the classroom app: the reach page, solved in each browser, served by one process "
+                   "without kernels (a NOTEBOOK argument or --voila: Voilà; Ctrl-C stops it)",
                    _args_app, _cmd_app),
     "reach": Command("solve IK and render the iterations as an animation (.gif, .html or .mp4)",
                      _args_reach, _cmd_reach),
