@@ -451,6 +451,6 @@ def test_jacobian_arrows_and_ellipsoid(humanoid):
 
 def test_course_panel_in_the_browser_view_has_whole_labels(data):
     sk = ikteach.load_asf(data / "asf" / "nycu_skeleton.asf", scale=0.4)
-    p = ReachPanel(sk, ikteach.load_amc(data / "amc" / "nycu_IK.amc", sk).pose(0), view="browser", precompute=0)
+    p = ReachPanel(sk, ikteach.load_amc(data / "amc" / "nycu_IK.amc", sk).pose(0), view="browser")
     assert p.lam_w.description.startswith("λ (file units")
     assert p.lam_w.style.description_width == "initial"  # the label takes its own width: never cut

@@ -131,8 +131,10 @@ def test_interactive_page_screenshot(docs_site: str, page: Any, shoot: Any) -> N
     marks = page.eval_on_selector_all(
         ".cell_output", "els => els.filter(e => e.querySelector('.jupyter-widgets'))"
         ".map(e => getComputedStyle(e, '::before').content)")
-    assert marks and all("live in JupyterLab" in m for m in marks), (
-        f"saved widgets on the interactive page are not marked 'live in JupyterLab': {marks}")
+    # the reach view solves in the page (ik.js), so no widget output may say it is only a saved
+    # snapshot that is "live in JupyterLab" (it was, while the page snapped to a precomputed grid)
+    assert marks and not any("live in JupyterLab" in m for m in marks), (
+        f"a widget on the interactive page still says it is live only in JupyterLab: {marks}")
     shoot(page, "docs-interactive")
 
 
