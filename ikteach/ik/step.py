@@ -86,16 +86,7 @@ class JacobianStep:
 
     def __call__(self, q: list[float], e: list[float], err: float, J: Rows | None) -> tuple[list[float], float, float]:
         if self.jacobian is not None:
-            p = self.problem
-            Ju = np.asarray(self.jacobian(p.skeleton, p.kinematics.full_theta(q), p.chain), dtype=float)
-            # a library rule needs one column per chain DOF; a rule of the user's own may read a J of
-            # its own layout (notebook 10's mistake 7: three columns per bone), as long as its Δθ
-            # has one entry per chain DOF (checked in delta) and no line search multiplies J Δθ
-            own_layout = self.rule.own and self.search is None and Ju.ndim == 2 and Ju.shape[0] == len(e)
-            if Ju.shape != (len(e), len(q)) and not own_layout:
-                raise ParameterError(f"your jacobian returned J of shape {Ju.shape}; expected {(len(e), len(q))} "
-                                     "(3 rows per effector, one column per chain DOF)")
-            J = Ju.tolist()
+            J = self.users_jacobian(q, len(e))
         assert J is not None
         ce = self.clamp_error
         e_rule = e if ce is None or err <= ce else [v * (ce / err) for v in e]
@@ -114,6 +105,21 @@ class JacobianStep:
                                                                                   zip(q, dq, strict=True)]
             return q_new, abs(s) * size, s
         return self.sized(q, e, err, J, dq)
+
+    def users_jacobian(self, q: list[float], n_rows: int) -> Rows:
+        """The user's ``jacobian(sk, theta, chain)`` at ``q``, its shape checked: a library rule needs
+        one column per chain DOF; a rule of the user's own may read a J of its own layout (notebook
+        10's mistake 7: three columns per bone), as long as its Δθ has one entry per chain DOF
+        (checked in :meth:`delta`) and no line search multiplies J Δθ."""
+        assert self.jacobian is not None
+        p = self.problem
+        Ju = np.asarray(self.jacobian(p.skeleton, p.kinematics.full_theta(q), p.chain), dtype=float)
+        own_layout = self.rule.own and self.search is None and Ju.ndim == 2 and Ju.shape[0] == n_rows
+        if Ju.shape != (n_rows, len(q)) and not own_layout:
+            raise ParameterError(f"your jacobian returned J of shape {Ju.shape}; expected {(n_rows, len(q))} "
+                                 "(3 rows per effector, one column per chain DOF)")
+        rows: Rows = Ju.tolist()
+        return rows
 
     def sized(self, q: list[float], e: list[float], err: float, J: Rows, dq: list[float]
               ) -> tuple[list[float], float, float]:
