@@ -8,6 +8,7 @@ never return a NaN.
 
 from __future__ import annotations
 
+import gc
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -272,6 +273,10 @@ def test_malformed_file_raises_ikfileerror_naming_file_line_problem(tmp_path: Pa
 def test_cli_prints_the_error_and_exits_nonzero(tmp_path: Path, capsys, case_id: str) -> None:
     path, line, bad = _write(tmp_path, case_id)
     argv = ["fk", str(data_path(ASF)), str(path)] if bad.kind == "amc" else ["info", str(path)]
+    # objects an earlier test in this worker left (an unrendered matplotlib Animation warns when it is
+    # collected) are collected before stderr is captured: only what this command prints is read
+    gc.collect()
+    capsys.readouterr()
     rc = cli.main(argv)
     out, err = capsys.readouterr()
     assert rc == 2
