@@ -46,11 +46,20 @@ export function nameControls(panel) {
   if (msg && msg.getAttribute("aria-live") !== "assertive") msg.setAttribute("aria-live", "assertive");
 }
 
+// Can a DOM change have brought a control to name? Not a change inside the view, an HTML widget
+// (the readout, the curve, the messages) or a slider's readout: those are rewritten while a
+// target is dragged, and naming the whole panel again each time would cost every frame.
+const REWRITTEN = ".ikteach-view, .widget-html, .jupyter-widget-html, .widget-htmlmath, .widget-readout";
+function mayAddControls(rec) {
+  const t = rec.target;
+  return !(t && t.closest && t.closest(REWRITTEN));
+}
+
 // Keep naming the controls while the panel's widgets render (they appear one by one).
 export function watchPanel(el) {
   let panel = null, timer = 0;
   const run = () => { timer = 0; panel = panel || el.closest(".ikteach-reach-panel"); if (panel) nameControls(panel); };
-  const mo = new MutationObserver(() => { if (!timer) timer = setTimeout(run, 50); });
+  const mo = new MutationObserver((recs) => { if (!timer && recs.some(mayAddControls)) timer = setTimeout(run, 50); });
   const start = () => {
     panel = el.closest(".ikteach-reach-panel");
     mo.observe(panel || document.body, { childList: true, subtree: true });

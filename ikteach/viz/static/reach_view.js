@@ -156,49 +156,91 @@ function makeDom(el) {
   return { root, host, status };
 }
 
-function render({ model, el }) {
-  const { root, host, status } = makeDom(el);
-  const live = hasKernel(model);
-  const view = new SkeletonScene(model, host);
-  const unwatch = watchPanel(el);
-  const box = () => model.get("box");
-  const size = () => { const b = box(); return Math.max(b[3] - b[0], b[4] - b[1], b[5] - b[2]) || 1; };
+// While a drag goes on, the readout, the status line and the error curve are written at most this
+// often (ms), and once more on release: the pose follows every frame; text changing 60 times a
+// second cannot be read, and the live regions (aria-live) would flood a screen reader.
+const DRAG_TEXT_MS = 500;
+const RANK = { target: 0, solve: 1, iterate: 2, param: 3 };  // the strongest request of a frame wins
+
+// `el.dataset[key] = value`, only when it changes (a write restyles the view).
+function setData(el, key, value) {
+  if (el.dataset[key] !== value) el.dataset[key] = value;
+}
+
+// The view's state at the start: the pose the kernel saved, its target, no page solve yet.
+function initialState(model) {
+  const th = (model.get("theta") || []).length ? model.get("theta") : model.get("theta0") || [];
+  const solved = model.get("solved_target");
+  return {
+    theta: Array.from(th), cur: (solved.length === 3 ? solved : [0, 0, 0]).slice(),
+    points: Array.from(model.get("points") || []), result: null, msgs: {}, shown: "saved", kernelNote: "",
+    confirmed: null, disagree: null, solves: 0,
+  };
+}
+
+// The reach view: the scene, the page's solver, the panel's controls, the kernel link. Each method
+// is one thing the view does; `render` below makes one per widget view.
+class ReachView {
+  constructor(model, el) {
+    Object.assign(this, makeDom(el));
+    this.model = model;
+    this.live = hasKernel(model);
+    this.scene = new SkeletonScene(model, this.host);
+    this.unwatch = watchPanel(el);
+    this.solver = null;
+    this.noPage = "";
+    this.makeSolver();
+    this.root.dataset.mode = this.live ? "live" : "static";
+    this.st = initialState(model);     // what is shown: the pose, its points, the target `cur`
+    this.ctl = {};                     // the panel's widget models by role (SkeletonView.controls)
+    this.good = {};                    // the last good value of each setting
+    this.sliders = [];                 // the target's x, y, z sliders
+    this.clip = { frames: null };      // the poses *play* and the frame slider show
+    this.want = null;                  // the strongest solve asked for in this frame
+    this.raf = 0;
+    this.dragging = null;
+    this.text = { timer: 0, last: 0, next: null };  // the readout waiting to be written
+    this.link = new KernelLink(model, (f, a) => this.onAnswer(f, a), (s) => { this.status.dataset.warning = s; });
+  }
+
+  box() { return this.model.get("box"); }
+
+  size() { const b = this.box(); return Math.max(b[3] - b[0], b[4] - b[1], b[5] - b[2]) || 1; }
+
+  unit() { return this.model.get("unit") || "m"; }
 
   // -- who solves: the page (ik.js on the chain model), unless the kernel must (`page_solve`)
-  let solver = null, noPage = "";
-  function makeSolver() {
-    noPage = model.get("page_solve") || "";
-    solver = null;
+  makeSolver() {
+    this.noPage = this.model.get("page_solve") || "";
+    this.solver = null;
     try {
-      if (!noPage) solver = new PageSolver(model.get("chain_model"));
+      if (!this.noPage) this.solver = new PageSolver(this.model.get("chain_model"));
     } catch (e) {
-      noPage = `the page cannot read the chain model (${e.message})`;
+      this.noPage = `the page cannot read the chain model (${e.message})`;
     }
-    root.dataset.solver = solver ? "page" : "kernel";
+    this.root.dataset.solver = this.solver ? "page" : "kernel";
   }
-  makeSolver();
-  root.dataset.mode = live ? "live" : "static";
 
-  // -- what is shown: the pose `theta` and its points, the target `cur`, the last page solve
-  const st = {
-    theta: Array.from((model.get("theta") || []).length ? model.get("theta") : model.get("theta0") || []), cur: (model.get("solved_target").length === 3 ? model.get("solved_target") : [0, 0, 0]).slice(),
-    points: Array.from(model.get("points") || []), result: null, msgs: {}, shown: "saved", kernelNote: "", confirmed: null, disagree: null, solves: 0,
-  };
-  const ctl = {};           // the panel's widget models by role (see SkeletonView.controls)
-  const good = {};          // the last good value of each setting
-  const sliders = [];
-  const clip = { frames: null };
-
-  const setWidget = (name, key, value) => { const m = ctl[name]; if (m && m.get(key) !== value) m.set(key, value); };
-  function showMessages() {
-    setWidget("message", "value", messagesHtml(st.msgs));
-    root.dataset.message = Object.values(st.msgs).join(" | ");
+  setWidget(name, key, value) {
+    const m = this.ctl[name];
+    if (m && m.get(key) !== value) m.set(key, value);
   }
-  function setMsg(key, text) { if (text) st.msgs[key] = text; else delete st.msgs[key]; }
 
-  function writeStatus() {
+  setMsg(key, text) {
+    if (text) this.st.msgs[key] = text;
+    else delete this.st.msgs[key];
+  }
+
+  showMessages() {
+    this.setWidget("message", "value", messagesHtml(this.st.msgs));
+    setData(this.root, "message", Object.values(this.st.msgs).join(" | "));
+  }
+
+  // -- the status line under the view: who solved what is shown, and whether the kernel agrees
+  statusText() {
+    const { st, live, noPage } = this;
     let s;
-    if (!solver) {
+    if (!this.solver) {
       s = live ? `the kernel solves each move: ${noPage}`
         : `no kernel, and ${noPage}: this page shows the pose saved when the notebook ran`;
     } else if (st.shown === "page") {
@@ -211,117 +253,156 @@ function render({ model, el }) {
       s = live ? "this page solves each move (ik.js); the kernel follows and checks it"
         : "this page solves each move (ik.js, no kernel): drag the red ball or move a slider";
     }
-    if (st.disagree) s += `; ERROR: ${st.disagree}`;
-    status.textContent = s;
-    root.dataset.shown = st.shown;
-    root.dataset.disagree = st.disagree ? "1" : "";
+    return st.disagree ? `${s}; ERROR: ${st.disagree}` : s;
+  }
+
+  writeStatus() {
+    const s = this.statusText();
+    if (this.status.textContent !== s) this.status.textContent = s;
+    setData(this.root, "shown", this.st.shown);
+    setData(this.root, "disagree", this.st.disagree ? "1" : "");
   }
 
   // -- the settings, read from the panel's controls and checked as the kernel checks them
-  function control(key) {
-    const m = ctl[key];
-    if (!m) return good[key];
+  control(key) {
+    const m = this.ctl[key];
+    if (!m) return this.good[key];
     if (key === "method") { const labels = m.get("_options_labels") || []; return labels[m.get("index")]; }
     return m.get("value");
   }
-  function settings() {
+
+  settings() {
+    const { good, ctl } = this;
     for (const key of ["method", "step", "lam", "tol", "max_iter"]) {
       try {
-        good[key] = checkParam(key, control(key), good[key], size(), solver ? solver.methods : []);
-        setMsg(key, null);
+        good[key] = checkParam(key, this.control(key), good[key], this.size(), this.solver ? this.solver.methods : []);
+        this.setMsg(key, null);
       } catch (e) {
-        setMsg(key, e.message);
+        this.setMsg(key, e.message);
       }
     }
     for (const key of ["warm_start", "limits"]) if (ctl[key]) good[key] = !!ctl[key].get("value");
-    return { ...good, extra: model.get("solve_extra") || {} };
+    return { ...good, extra: this.model.get("solve_extra") || {} };
   }
 
-  // -- the page's solve, once per animation frame (the newest target, the strongest request)
-  let want = null, raf = 0;
-  function schedule(kind) {
-    const rank = { target: 0, solve: 1, iterate: 2, param: 3 };
-    if (!want || rank[kind] >= rank[want]) want = kind;
-    if (!raf) raf = requestAnimationFrame(runSolve);
+  // -- once per animation frame: the sliders follow the target, the page solves the newest one
+  schedule(kind) {
+    if (kind && (!this.want || RANK[kind] >= RANK[this.want])) this.want = kind;
+    if (!this.raf) this.raf = requestAnimationFrame(() => this.onFrame());
   }
-  function runSolve() {
-    raf = 0;
-    const kind = want;
-    want = null;
-    if (!kind || !solver) return;
-    const s = settings();
-    let t;
+
+  onFrame() {
+    this.raf = 0;
+    const kind = this.want;
+    this.want = null;
+    this.syncSliders();
+    if (kind && this.solver) this.solveNow(kind);
+  }
+
+  // the x, y, z sliders show the target (only those that changed; the kernel ignores them)
+  syncSliders() {
+    this.sliders.forEach((m, k) => {
+      if (m.get("value") !== this.st.cur[k]) { m.set("value", this.st.cur[k]); m.save_changes(); }
+    });
+  }
+
+  // the checked target, or null (and a message: the pose stays)
+  checkedTarget() {
     try {
-      t = checkTarget(st.cur, box());
-      setMsg("target", null);
+      const t = checkTarget(this.st.cur, this.box());
+      this.setMsg("target", null);
+      return t;
     } catch (e) {
-      setMsg("target", e.message);
-      showMessages();
-      return;
+      this.setMsg("target", e.message);
+      this.showMessages();
+      return null;
     }
+  }
+
+  // The page's solve of `kind` (a target move, the solve button, one iteration, a setting) and its
+  // pose drawn in this frame; the kernel gets the same request when there is one.
+  solveNow(kind) {
+    const s = this.settings();
+    const t = this.checkedTarget();
+    if (!t) return;
     const fromStart = kind === "param" && !s.warm_start;
-    const theta0 = fromStart ? Array.from(model.get("theta0")) : st.theta;
+    const theta0 = fromStart ? Array.from(this.model.get("theta0")) : this.st.theta;
     let r;
     try {
-      r = solver.solve(t, theta0, s, kind === "iterate" ? 1 : undefined);
-      setMsg("solve", null);
+      r = this.solver.solve(t, theta0, s, kind === "iterate" ? 1 : undefined);
+      this.setMsg("solve", null);
     } catch (e) {
-      setMsg("solve", `the solve failed: ${e.message}; keeping the last good pose`);
-      showMessages();
+      this.setMsg("solve", `the solve failed: ${e.message}; keeping the last good pose`);
+      this.showMessages();
       return;
     }
+    this.showPageSolve(r, t);
+    this.writeResult(r, fromStart ? COMPARE_MODE_NOTE : "");
+    this.showMessages();
+    if (this.live) this.askKernel(r, t, theta0, s, kind);
+  }
+
+  showPageSolve(r, t) {
+    const st = this.st;
     st.theta = r.theta;
     st.result = r;
     st.shown = "page";
     st.solves += 1;
-    root.dataset.solves = String(st.solves);
-    clip.frames = null;
+    this.root.dataset.solves = String(st.solves);
+    this.clip.frames = null;
     st.points = r.points;
-    view.setPose(r.points);
-    view.setTarget(t);
-    view.draw("pose", true);  // in this animation frame: the new pose is on screen with it
-    const note = fromStart ? COMPARE_MODE_NOTE : "";
-    writeResult(r, note);
-    showMessages();
-    if (live) link.request({ type: "solve", t, theta0, max_iter: kind === "iterate" ? 1 : s.max_iter,
-                             settings: { method: s.method, step: s.step, lam: s.lam, tol: s.tol, max_iter: s.max_iter,
-                                         limits: s.limits, warm_start: s.warm_start } }, r);
-    writeStatus();
+    this.scene.setPose(r.points);
+    this.scene.setTarget(t);
+    this.scene.draw("pose", true);  // in this animation frame: the new pose is on screen with it
   }
 
-  // The readout and the curve of a solve: at once, or while a drag goes on every 100 ms at most
-  // (the pose follows every frame; the text need not, and a screen reader would not keep up).
-  let textTimer = 0, textLast = 0, textNext = null;
-  function writeResult(r, note) {
-    textNext = [r, note];
-    const wait = dragging ? 100 - (performance.now() - textLast) : 0;
-    if (wait <= 0) { clearTimeout(textTimer); textTimer = 0; flushResult(); }
-    else if (!textTimer) textTimer = setTimeout(() => { textTimer = 0; flushResult(); }, wait);
+  askKernel(r, t, theta0, s, kind) {
+    this.link.request({ type: "solve", t, theta0, max_iter: kind === "iterate" ? 1 : s.max_iter,
+                        settings: { method: s.method, step: s.step, lam: s.lam, tol: s.tol, max_iter: s.max_iter,
+                                    limits: s.limits, warm_start: s.warm_start } }, r);
   }
-  function flushResult() {
-    if (!textNext) return;
-    const [r, note] = textNext;
-    textNext = null;
-    textLast = performance.now();
+
+  // The readout, the curve and the status line of a solve: at once, or while a drag goes on every
+  // DRAG_TEXT_MS at most (see there), and at the release.
+  writeResult(r, note) {
+    const q = this.text;
+    q.next = [r, note];
+    const wait = this.dragging ? DRAG_TEXT_MS - (performance.now() - q.last) : 0;
+    if (wait <= 0) { clearTimeout(q.timer); q.timer = 0; this.flushResult(); }
+    else if (!q.timer) q.timer = setTimeout(() => { q.timer = 0; this.flushResult(); }, wait);
+  }
+
+  flushResult() {
+    const q = this.text;
+    if (!q.next) return;
+    const [r, note] = q.next;
+    q.next = null;
+    q.last = performance.now();
     const parts = [["iterations", String(r.iterations)], ["error", fmtNumber(r.error)], ["reason", String(r.reason)],
                    ["method", r.method], ["time", `${r.ms.toFixed(1)} ms`]];
-    setWidget("readout", "value", readoutHtml(parts, note));
-    root.dataset.readout = readoutText(parts, note);
-    setWidget("curve", "value", errorCurveSvg(r.errors, good.tol, model.get("unit") || "m"));
-    const n = Math.max(r.errors.length - 1, 0);
+    this.setWidget("readout", "value", readoutHtml(parts, note));
+    setData(this.root, "readout", readoutText(parts, note));
+    this.setWidget("curve", "value", errorCurveSvg(r.errors, this.good.tol, this.unit()));
+    this.setIterations(Math.max(r.errors.length - 1, 0));
+    this.writeStatus();
+  }
+
+  // the play widget and the frame slider span the iterations 0 … n of the last solve, at n
+  setIterations(n) {
     for (const name of ["player", "frame"]) {
-      const m = ctl[name];
+      const m = this.ctl[name];
       if (!m) continue;
-      if (name === "player") m.set("playing", false);
+      if (name === "player" && m.get("playing")) m.set("playing", false);
       if (n >= m.get("max")) { m.set("max", n); m.set("value", n); } else { m.set("value", n); m.set("max", n); }
     }
   }
 
-  // -- the kernel's answers: compare with the page's solve of the same request
-  const link = new KernelLink(model, (f, a) => {
-    root.dataset.ack = String(model.get("ack"));
+  // -- the kernel's answer to a page solve: compared with the page's solve of the same request
+  onAnswer(f, a) {
+    const st = this.st, root = this.root;
+    root.dataset.ack = String(this.model.get("ack"));
     if (!f.mine || a.seq !== f.seq) return;
-    if (!a.theta) { st.disagree = null; st.kernelNote = a.message || ""; writeStatus(); return; }
+    if (!a.theta) { st.disagree = null; st.kernelNote = a.message || ""; this.writeStatus(); return; }
     const k = a.theta, p = f.mine.theta;
     let diff = k.length === p.length ? 0 : Infinity;
     for (let i = 0; i < k.length && i < p.length; i++) diff = Math.max(diff, Math.abs(k[i] - p[i]));
@@ -336,70 +417,80 @@ function render({ model, el }) {
         `${fmtNumber(diff)} rad (allowed ${fmtNumber(AGREE_RAD)}), reason ${a.reason} vs ${f.mine.reason}, ` +
         `${a.iterations} vs ${f.mine.iterations} iterations`;
     }
-    writeStatus();
-  }, (s) => { status.dataset.warning = s; });
+    if (!this.text.timer) this.writeStatus();  // (while a drag's text waits, it is written with it)
+  }
 
   // -- the panel's controls (widget models), listened to for a person's changes only
-  async function connectControls() {
-    const wm = model.widget_manager;
+  async connectControls() {
+    const wm = this.model.widget_manager;
     const get = (ref) => wm.get_model(String(ref).replace(/^IPY_MODEL_/, ""));
-    const refs = model.get("sliders") || [];
-    for (let k = 0; k < refs.length; k++) {
-      const m = await get(refs[k]);
-      sliders[k] = m;
-      m.on("change:value", (mm, v, options) => {
-        if (!options || !options.updated_view) return;  // the kernel's value, or ours (drag)
-        if (Math.abs(v - st.cur[k]) < 0.5 * mm.get("step")) return;  // a value snapped onto the grid
-        st.cur[k] = v;
-        onTarget();
-      });
-    }
-    const named = model.get("controls") || {};
-    for (const [name, ref] of Object.entries(named)) ctl[name] = await get(ref);
+    const refs = this.model.get("sliders") || [];
+    for (let k = 0; k < refs.length; k++) this.listenSlider(k, await get(refs[k]));
+    const named = this.model.get("controls") || {};
+    for (const [name, ref] of Object.entries(named)) this.ctl[name] = await get(ref);
+    this.listenSettings();
+    if (!this.live && this.solver) this.takeButtons();
+  }
+
+  listenSlider(k, m) {
+    this.sliders[k] = m;
+    m.on("change:value", (mm, v, options) => {
+      if (!options || !options.updated_view) return;  // the kernel's value, or ours (drag)
+      if (Math.abs(v - this.st.cur[k]) < 0.5 * mm.get("step")) return;  // a value snapped onto the grid
+      this.st.cur[k] = v;
+      this.onTarget();
+    });
+  }
+
+  listenSettings() {
+    const { ctl, good } = this;
     for (const key of ["method", "step", "lam", "tol", "max_iter", "warm_start", "limits"]) {
-      if (ctl[key]) good[key] = control(key);
+      if (ctl[key]) good[key] = this.control(key);
     }
     if (good.method === undefined) good.method = "dls";
     for (const key of ["method", "step", "lam", "tol", "max_iter", "limits", "warm_start"]) {
       const m = ctl[key];
       if (!m) continue;
       m.on(key === "method" ? "change:index" : "change:value", (mm, v, options) => {
-        if (!options || !options.updated_view || !solver) return;
+        if (!options || !options.updated_view || !this.solver) return;
         if (key === "warm_start") { good.warm_start = !!v; return; }
-        schedule("param");
+        this.schedule("param");
       });
     }
-    if (!live && solver) {
-      // no kernel: the buttons are the page's (a click is a message to the kernel otherwise)
-      const actions = { solve: () => schedule("solve"), iterate: () => schedule("iterate"), reset, play };
-      for (const [name, act] of Object.entries(actions)) {
-        const m = ctl[name];
-        if (!m) continue;
-        m.send = (content) => { if (content && content.event === "click") act(); };
-      }
+  }
+
+  // no kernel: the buttons are the page's (a click is a message to the kernel otherwise)
+  takeButtons() {
+    const actions = { solve: () => this.schedule("solve"), iterate: () => this.schedule("iterate"),
+                      reset: () => this.reset(), play: () => this.play() };
+    for (const [name, act] of Object.entries(actions)) {
+      const m = this.ctl[name];
+      if (!m) continue;
+      m.send = (content) => { if (content && content.event === "click") act(); };
     }
   }
 
-  function reset() {
-    st.theta = Array.from(model.get("theta0"));
+  reset() {
+    const st = this.st;
+    st.theta = Array.from(this.model.get("theta0"));
     st.result = null;
     st.shown = "page";
-    clip.frames = null;
-    st.points = solver.points(st.theta);
-    view.setPose(st.points);
-    view.draw("pose");
-    setWidget("readout", "value", readoutHtml([], "reset to the start pose"));
-    root.dataset.readout = "reset to the start pose";
-    setWidget("curve", "value", errorCurveSvg([], good.tol, model.get("unit") || "m"));
-    for (const name of ["player", "frame"]) if (ctl[name]) { ctl[name].set("value", 0); ctl[name].set("max", 0); }
-    status.textContent = "reset to the start pose (in this page)";
+    this.clip.frames = null;
+    st.points = this.solver.points(st.theta);
+    this.scene.setPose(st.points);
+    this.scene.draw("pose");
+    this.setWidget("readout", "value", readoutHtml([], "reset to the start pose"));
+    this.root.dataset.readout = "reset to the start pose";
+    this.setWidget("curve", "value", errorCurveSvg([], this.good.tol, this.unit()));
+    for (const name of ["player", "frame"]) if (this.ctl[name]) { this.ctl[name].set("value", 0); this.ctl[name].set("max", 0); }
+    this.status.textContent = "reset to the start pose (in this page)";
   }
 
-  function play() {
-    const r = st.result;
-    if (!r) { setWidget("readout", "value", readoutHtml([], "nothing to play yet: solve first")); return; }
-    const poses = solver.clip(r);
-    const stride = 3 * (model.get("segs").length + 1);
+  play() {
+    const r = this.st.result, ctl = this.ctl, clip = this.clip;
+    if (!r) { this.setWidget("readout", "value", readoutHtml([], "nothing to play yet: solve first")); return; }
+    const poses = this.solver.clip(r);
+    const stride = 3 * (this.model.get("segs").length + 1);
     const f = new Float32Array(poses.length * stride);
     poses.forEach((p, i) => f.set(p, i * stride));
     clip.frames = poses.length ? f : null;
@@ -412,40 +503,59 @@ function render({ model, el }) {
   }
 
   // -- a target move: the slider, the dragged ball, an arrow key
-  function onTarget() {
-    view.setTarget(st.cur);
-    if (solver) schedule("target");
-    else if (live) link.request({ type: "target", t: st.cur.slice() }, null);
-    view.draw("target");
+  onTarget() {
+    this.scene.setTarget(this.st.cur);
+    if (this.solver) this.schedule("target");
+    else {
+      this.schedule(null);  // (the sliders)
+      if (this.live) this.link.request({ type: "target", t: this.st.cur.slice() }, null);
+    }
+    this.scene.draw("target");
+  }
+
+  // a move to `t` (clamped to the box); not three finite numbers: a message, the pose stays
+  moveTo(t) {
+    const a = Array.from(t || [], Number);
+    if (a.length !== 3 || !a.every(Number.isFinite)) {
+      try { checkTarget(a, this.box()); } catch (e) { this.setMsg("target", e.message); this.showMessages(); }
+      return;
+    }
+    const b = this.box();
+    for (let k = 0; k < 3; k++) this.st.cur[k] = Math.min(Math.max(a[k], b[k]), b[k + 3]);
+    this.onTarget();
   }
 
   // -- what the kernel draws: its own solves (code, buttons, the kernel-solved rules) and clips
-  function onPose() {
+  onPose() {
+    const { model, scene, clip, st } = this;
     const f = model.get("frame");
     if (clip.frames && f >= 0 && f < clip.count) {
-      view.setPose(clip.frames.subarray(f * clip.stride, (f + 1) * clip.stride));
-      if (clip.targets) view.setTarget(Array.from(clip.targets.subarray(3 * f, 3 * f + 3)));
-      if (clip.page && st.result) setWidget("curve", "value", errorCurveSvg(st.result.errors, good.tol, model.get("unit") || "m", f));
+      scene.setPose(clip.frames.subarray(f * clip.stride, (f + 1) * clip.stride));
+      if (clip.targets) scene.setTarget(Array.from(clip.targets.subarray(3 * f, 3 * f + 3)));
+      if (clip.page && st.result) this.setWidget("curve", "value", errorCurveSvg(st.result.errors, this.good.tol, this.unit(), f));
     } else if (st.points.length) {
-      view.setPose(st.points);  // the pose shown: the page's last solve, or the kernel's
-      view.setTarget(st.cur);
+      scene.setPose(st.points);  // the pose shown: the page's last solve, or the kernel's
+      scene.setTarget(st.cur);
     }
-    view.setJacobian(model.get("jac"), model.get("show_jac"), model.get("arrow_scale"));
-    view.setEllipsoid(model.get("ell"), model.get("show_ell"), model.get("arrow_scale"));
-    view.draw("pose");
+    scene.setJacobian(model.get("jac"), model.get("show_jac"), model.get("arrow_scale"));
+    scene.setEllipsoid(model.get("ell"), model.get("show_ell"), model.get("arrow_scale"));
+    scene.draw("pose");
   }
-  function onKernelPose() {
-    if (model.get("pose_by") === "page" && solver) return;  // an answer to the page: compared in acked()
+
+  onKernelPose() {
+    const { model, st } = this;
+    if (model.get("pose_by") === "page" && this.solver) return;  // an answer to the page: compared in acked()
     const th = model.get("theta") || [];
     if (th.length) st.theta = Array.from(th);
     st.points = Array.from(model.get("points") || []);
-    if (st.shown !== "saved" || !solver) { st.shown = solver ? "kernel" : st.shown; st.kernelNote = ""; }
-    clip.frames = null;
-    onPose();
-    writeStatus();
+    if (st.shown !== "saved" || !this.solver) { st.shown = this.solver ? "kernel" : st.shown; st.kernelNote = ""; }
+    this.clip.frames = null;
+    this.onPose();
+    this.writeStatus();
   }
 
-  function onFrames() {
+  onFrames() {
+    const { model, clip } = this;
     const f = decodeF32(model.get("frames"));
     const stride = 3 * (model.get("segs").length + 1);
     clip.frames = f.length ? f : null;
@@ -454,86 +564,115 @@ function render({ model, el }) {
     clip.page = false;
     const ft = decodeF32(model.get("frame_targets"));
     clip.targets = ft.length ? ft : null;
-    onPose();
+    this.onPose();
   }
 
-  // -- dragging the target in the plane facing the camera
-  let dragging = null;
-  const moveTo = (t) => {
-    const a = Array.from(t || [], Number);
-    if (a.length !== 3 || !a.every(Number.isFinite)) {  // not three numbers: say so, keep the pose
-      try { checkTarget(a, box()); } catch (e) { setMsg("target", e.message); showMessages(); }
-      return;
+  onKernelTarget() {  // code in the kernel moved the target
+    const s = this.model.get("solved_target");
+    if (s.length === 3 && !this.dragging) {
+      for (let k = 0; k < 3; k++) this.st.cur[k] = s[k];
+      this.scene.setTarget(this.st.cur);
+      this.scene.draw("target");
     }
-    t = a;
-    const b = box();
-    for (let k = 0; k < 3; k++) st.cur[k] = Math.min(Math.max(t[k], b[k]), b[k + 3]);
-    sliders.forEach((m, k) => { m.set("value", st.cur[k]); m.save_changes(); });
-    onTarget();
-  };
-  host.addEventListener("pointerdown", (ev) => {
-    if (ev.button !== 0 || !view.hitsTarget(ev)) return;
-    dragging = { id: ev.pointerId };
-    view.controls.enabled = false;
-    host.setPointerCapture(ev.pointerId);
-    root.dataset.dragging = "1";
+  }
+
+  // -- dragging the target in the plane facing the camera: a pointer move only records where to;
+  // the solve, the sliders and the drawing follow once per animation frame
+  onPointerDown(ev) {
+    if (ev.button !== 0 || !this.scene.hitsTarget(ev)) return;
+    this.dragging = { id: ev.pointerId };
+    this.scene.controls.enabled = false;
+    this.host.setPointerCapture(ev.pointerId);
+    this.root.dataset.dragging = "1";
     ev.preventDefault();
-  }, { capture: true });
-  host.addEventListener("pointermove", (ev) => {
-    if (!dragging || ev.pointerId !== dragging.id) return;
-    const p = view.pointOnPlane(ev, view.target.position);
-    if (p) moveTo([p.x, p.y, p.z]);
-  });
-  const endDrag = (ev) => {
-    if (!dragging) return;
-    dragging = null;
-    view.controls.enabled = true;
-    root.dataset.dragging = "";
-    if (textTimer) { clearTimeout(textTimer); textTimer = 0; flushResult(); }  // the last solve's text now
-    try { host.releasePointerCapture(ev.pointerId); } catch (e) { /* already released */ }
-  };
-  host.addEventListener("pointerup", endDrag);
-  host.addEventListener("pointercancel", endDrag);
+  }
+
+  onPointerMove(ev) {
+    if (!this.dragging || ev.pointerId !== this.dragging.id) return;
+    const p = this.scene.pointOnPlane(ev, this.scene.target.position);
+    if (p) this.moveTo([p.x, p.y, p.z]);
+  }
+
+  endDrag(ev) {
+    if (!this.dragging) return;
+    this.dragging = null;
+    this.scene.controls.enabled = true;
+    this.root.dataset.dragging = "";
+    const q = this.text;
+    if (q.timer) { clearTimeout(q.timer); q.timer = 0; this.flushResult(); }  // the last solve's text now
+    try { this.host.releasePointerCapture(ev.pointerId); } catch (e) { /* already released */ }
+  }
+
   // the keyboard: arrow keys move the target in the view's plane, 1 % of the skeleton's size a press
-  host.addEventListener("keydown", (ev) => {
+  onKey(ev) {
     const dir = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] }[ev.key];
     if (!dir) return;
     ev.preventDefault();
-    const [right, up] = view.screenAxes();
-    const d = 0.01 * size() * (ev.shiftKey ? 10 : 1);
-    moveTo([0, 1, 2].map((k) => st.cur[k] + d * (dir[0] * right.getComponent(k) + dir[1] * up.getComponent(k))));
-  });
+    const [right, up] = this.scene.screenAxes();
+    const d = 0.01 * this.size() * (ev.shiftKey ? 10 : 1);
+    const cur = this.st.cur;
+    this.moveTo([0, 1, 2].map((k) => cur[k] + d * (dir[0] * right.getComponent(k) + dir[1] * up.getComponent(k))));
+  }
 
-  model.on("change:gen", () => {  // code in the kernel moved the target
-    const s = model.get("solved_target");
-    if (s.length === 3 && !dragging) { for (let k = 0; k < 3; k++) st.cur[k] = s[k]; view.setTarget(st.cur); view.draw("target"); }
-  });
-  model.on("change:points", onKernelPose);
-  model.on("change:chain_model change:page_solve", () => { makeSolver(); writeStatus(); });
-  model.on("change:frame", onPose);
-  model.on("change:frames", onFrames);
-  for (const key of ["jac", "show_jac", "ell", "show_ell"]) model.on(`change:${key}`, onPose);
-  model.on("change:ack", () => { root.dataset.ack = String(model.get("ack")); link.acked(); });
+  listen() {
+    const { host, model } = this;
+    host.addEventListener("pointerdown", (ev) => this.onPointerDown(ev), { capture: true });
+    host.addEventListener("pointermove", (ev) => this.onPointerMove(ev));
+    host.addEventListener("pointerup", (ev) => this.endDrag(ev));
+    host.addEventListener("pointercancel", (ev) => this.endDrag(ev));
+    host.addEventListener("keydown", (ev) => this.onKey(ev));
+    model.on("change:gen", () => this.onKernelTarget());
+    model.on("change:points", () => this.onKernelPose());
+    model.on("change:chain_model change:page_solve", () => { this.makeSolver(); this.writeStatus(); });
+    model.on("change:frame", () => this.onPose());
+    model.on("change:frames", () => this.onFrames());
+    for (const key of ["jac", "show_jac", "ell", "show_ell"]) model.on(`change:${key}`, () => this.onPose());
+    model.on("change:ack", () => { this.root.dataset.ack = String(model.get("ack")); this.link.acked(); });
+  }
 
-  connectControls().then(() => { root.dataset.controls = "ready"; })
-    .catch((e) => console.warn("ikteach: the panel's controls are not connected", e));
-  onFrames();
-  view.setTarget(st.cur);
-  writeStatus();
-  // for tests and benchmarks: where the target ball is on screen (client pixels), the state
-  const targetScreen = () => {
-    const v = view.target.position.clone().project(view.camera);
-    const r = view.canvas.getBoundingClientRect();
+  // for tests and benchmarks: where the target ball is on screen (client pixels)
+  targetScreen() {
+    const v = this.scene.target.position.clone().project(this.scene.camera);
+    const r = this.scene.canvas.getBoundingClientRect();
     return { x: r.left + (v.x + 1) / 2 * r.width, y: r.top + (1 - v.y) / 2 * r.height };
-  };
-  root.__ikteach = { view, solver, link, model, st, targetScreen, moveTo, settings };
-  const ro = new ResizeObserver((entries) => {
-    const w = entries[0].contentRect.width;
-    view.resize(Math.min(w, model.get("width")));
-  });
-  ro.observe(root);
-  view.resize(Math.min(root.clientWidth || model.get("width"), model.get("width")));
-  return () => { ro.disconnect(); unwatch(); view.dispose(); };
+  }
+
+  // the canvas follows the width of the cell (at most the view's own width)
+  fitWidth() {
+    const width = this.model.get("width");
+    this.ro = new ResizeObserver((entries) => this.scene.resize(Math.min(entries[0].contentRect.width, width)));
+    this.ro.observe(this.root);
+    this.scene.resize(Math.min(this.root.clientWidth || width, width));
+  }
+
+  start() {
+    this.listen();
+    this.connectControls().then(() => { this.root.dataset.controls = "ready"; })
+      .catch((e) => console.warn("ikteach: the panel's controls are not connected", e));
+    this.onFrames();
+    this.scene.setTarget(this.st.cur);
+    this.writeStatus();
+    const self = this;
+    this.root.__ikteach = {
+      view: this.scene, get solver() { return self.solver; }, link: this.link, model: this.model, st: this.st,
+      targetScreen: () => this.targetScreen(), moveTo: (t) => this.moveTo(t), settings: () => this.settings(),
+    };
+    this.fitWidth();
+  }
+
+  dispose() {
+    if (this.raf) cancelAnimationFrame(this.raf);
+    clearTimeout(this.text.timer);
+    if (this.ro) this.ro.disconnect();
+    this.unwatch();
+    this.scene.dispose();
+  }
+}
+
+function render({ model, el }) {
+  const v = new ReachView(model, el);
+  v.start();
+  return () => v.dispose();
 }
 
 export default { render };

@@ -14,11 +14,34 @@ const BONE = new Color(0x8a8f98);
 const CHAIN = new Color(0xe8710a);
 const UP = new Vector3(0, 1, 0);
 
+// Is WebGL drawn in software here (SwiftShader, llvmpipe: a machine or a headless browser without
+// a GPU)? There 4x multisampling (antialias) costs about half of every frame, so it is left off:
+// the edges are a little rougher, the pose follows the pointer. Asked once per page.
+let software = null;
+export function softwareGL() {
+  if (software !== null) return software;
+  software = false;
+  try {
+    const gl = document.createElement("canvas").getContext("webgl2") || document.createElement("canvas").getContext("webgl");
+    if (gl) {
+      const ext = gl.getExtension("WEBGL_debug_renderer_info");
+      const name = String(gl.getParameter(ext ? ext.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+      software = /swiftshader|llvmpipe|softpipe|software/i.test(name);
+      const lose = gl.getExtension("WEBGL_lose_context");
+      if (lose) lose.loseContext();
+    }
+  } catch (e) {
+    software = false;
+  }
+  return software;
+}
+
 export class SkeletonScene {
   constructor(model, host) {
     this.model = model;
     this.host = host;
-    this.renderer = new WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.software = softwareGL();
+    this.renderer = new WebGLRenderer({ antialias: !this.software, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
     this.renderer.setClearColor(0xffffff, 1);
     this.canvas = this.renderer.domElement;
@@ -52,9 +75,12 @@ export class SkeletonScene {
     const cyl = new CylinderGeometry(1, 1, 1, 8, 1, false);
     cyl.translate(0, 0.5, 0);
     this.bones = new InstancedMesh(cyl, new MeshLambertMaterial({ color: 0xffffff }), segs.length);
+    this.setChain(this.model.get("chain_bones"));
     this.scene.add(this.bones);
     const ball = new SphereGeometry(1, 16, 12);
-    this.joints = new InstancedMesh(ball, new MeshLambertMaterial({ color: 0x555a63 }), segs.length + 1);
+    // the joints are a few pixels wide: 8 x 6 facets look as round as 16 x 12 and draw in half
+    // the time in a software WebGL (where the joints were two thirds of a frame)
+    this.joints = new InstancedMesh(new SphereGeometry(1, 8, 6), new MeshLambertMaterial({ color: 0x555a63 }), segs.length + 1);
     this.scene.add(this.joints);
     this.target = new Mesh(ball, new MeshLambertMaterial({ color: 0xd62728 }));
     this.target.scale.setScalar(0.022 * s);
@@ -95,29 +121,39 @@ export class SkeletonScene {
     this.draw("resize");
   }
 
+  // The chain's bones (indices): drawn orange and thicker (the kernel may change the chain).
+  setChain(bones) {
+    this.chainBones = bones;
+    this.chain = new Set(bones);
+    for (let i = 0; i < this.bones.count; i++) this.bones.setColorAt(i, this.chain.has(i) ? CHAIN : BONE);
+    if (this.bones.instanceColor) this.bones.instanceColor.needsUpdate = true;
+  }
+
+  // The pose: every bone a cylinder from its parent's end point to its own, every joint a ball
+  // (`pts`: the joint points, flat). The instance matrices are updated in place.
   setPose(pts) {
     const segs = this.model.get("segs");
-    const chain = new Set(this.model.get("chain_bones"));
-    const m = new Matrix4(), q = new Quaternion(), a = new Vector3(), b = new Vector3(), d = new Vector3();
+    if (this.model.get("chain_bones") !== this.chainBones) this.setChain(this.model.get("chain_bones"));
+    const m = new Matrix4(), q = new Quaternion(), s = new Vector3();
+    const a = new Vector3(), b = new Vector3(), d = new Vector3();
     const r = this.radius;
     for (let i = 0; i < segs.length; i++) {
       a.fromArray(pts, 3 * segs[i]);
       b.fromArray(pts, 3 * (i + 1));
       d.subVectors(b, a);
       const len = d.length();
-      q.setFromUnitVectors(UP, len > 0 ? d.clone().divideScalar(len) : UP);
-      const k = chain.has(i) ? 1.7 : 1.0;
-      m.compose(a, q, new Vector3(r * k, Math.max(len, 1e-9), r * k));
+      q.setFromUnitVectors(UP, len > 0 ? d.divideScalar(len) : UP);
+      const k = this.chain.has(i) ? 1.7 : 1.0;
+      m.compose(a, q, s.set(r * k, Math.max(len, 1e-9), r * k));
       this.bones.setMatrixAt(i, m);
-      this.bones.setColorAt(i, chain.has(i) ? CHAIN : BONE);
     }
+    q.identity();
+    s.setScalar(r * 1.3);
     for (let j = 0; j < segs.length + 1; j++) {
-      a.fromArray(pts, 3 * j);
-      m.compose(a, new Quaternion(), new Vector3(r * 1.3, r * 1.3, r * 1.3));
+      m.compose(a.fromArray(pts, 3 * j), q, s);
       this.joints.setMatrixAt(j, m);
     }
     this.bones.instanceMatrix.needsUpdate = true;
-    if (this.bones.instanceColor) this.bones.instanceColor.needsUpdate = true;
     this.joints.instanceMatrix.needsUpdate = true;
     this.end.position.fromArray(pts, 3 * (this.model.get("end_bone") + 1));
     this.updateGap();
