@@ -285,7 +285,7 @@ class ReachView {
     return { ...good, extra: this.model.get("solve_extra") || {} };
   }
 
-  // -- once per animation frame: the sliders follow the target, the page solves the newest one
+  // -- once per animation frame: the page solves the newest target, the sliders follow it
   schedule(kind) {
     if (kind && (!this.want || RANK[kind] >= RANK[this.want])) this.want = kind;
     if (!this.raf) this.raf = requestAnimationFrame(() => this.onFrame());
@@ -295,8 +295,8 @@ class ReachView {
     this.raf = 0;
     const kind = this.want;
     this.want = null;
-    this.syncSliders();
     if (kind && this.solver) this.solveNow(kind);
+    this.syncSliders();  // (after the pose is drawn: the pose first)
   }
 
   // the x, y, z sliders show the target (only those that changed; the kernel ignores them)
@@ -582,7 +582,7 @@ class ReachView {
     if (ev.button !== 0 || !this.scene.hitsTarget(ev)) return;
     this.dragging = { id: ev.pointerId };
     this.scene.controls.enabled = false;
-    this.host.setPointerCapture(ev.pointerId);
+    try { this.host.setPointerCapture(ev.pointerId); } catch (e) { /* a pointer no longer active */ }
     this.root.dataset.dragging = "1";
     ev.preventDefault();
   }
