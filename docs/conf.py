@@ -298,7 +298,15 @@ def _jupyterlab_button(app, pagename: str, templatename: str, context: dict, doc
                                       "icon": "fas fa-rocket", "buttons": [button], "label": "launch-buttons"})
 
 
+def _stamp_execution_mode(app, exception):
+    """Write how this build ran the notebooks into ``<outdir>/.nb_execution_mode`` (``force``: each
+    from a fresh kernel now): ``tests/test_notebooks.py`` reuses the executed copies only then."""
+    if exception is None:
+        (Path(app.outdir) / ".nb_execution_mode").write_text(str(app.config.nb_execution_mode))
+
+
 def setup(app):
+    app.connect("build-finished", _stamp_execution_mode)
     app.connect("source-read", _course_without_notebooks)
     app.connect("source-read", _teacher_toctree)
     app.connect("html-page-context", _jupyterlab_button, priority=502)

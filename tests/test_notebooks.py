@@ -15,6 +15,10 @@ in a temporary working directory (nothing it writes lands in the repository) wit
 ``MPLBACKEND=Agg``. No test here asserts how long a notebook takes (CI runs on busy machines):
 ``benchmarks/bench_notebooks.py`` measures that; a cell that hangs is stopped after
 ``CELL_TIMEOUT`` seconds.
+On ``bundled`` a notebook is not run twice: when the docs build (``tests/docs_build.py``; ``.ci/run``
+builds the site before the tests) is current and ran every notebook from a fresh kernel, the test
+checks the build's executed copy instead (its code cells are the committed ones, each executed,
+no error output); otherwise it runs the notebook itself.
 ``IKTEACH_NB_SKELETONS`` (comma-separated ids, default all) runs a subset. A notebook whose
 metadata says ``"ikteach": {"skeleton_independent": true}`` (it always loads its own files, as
 notebook 11 loads the homework's) runs once, on ``bundled``.
@@ -32,6 +36,7 @@ import re
 import time
 from pathlib import Path
 
+import docs_build
 import nbformat
 import pytest
 from nbclient import NotebookClient
@@ -119,6 +124,12 @@ def test_there_are_notebooks() -> None:
 def test_notebook_runs(path: Path, skeleton: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     if skeleton != "bundled" and _skeleton_independent(path):
         pytest.skip(f"{path.name} loads its own files: it runs once, on 'bundled'")
+    if skeleton == "bundled" and (ran := docs_build.executed_copy(path)) is not None:
+        # the docs build ran it from a fresh kernel on the bundled skeleton: check that run
+        errs = _errors(ran)
+        assert not errs, f"{path.name} (the docs build's run) has error outputs:\n" + "\n\n".join(errs)
+        print(f"{path.name}: the docs build's run ({docs_build.EXECUTED.relative_to(REPO)})")
+        return
     skeleton_env(skeleton, monkeypatch)
     _run(path, tmp_path)
 
@@ -191,3 +202,39 @@ def test_committed_notebook_has_no_outputs(path: Path) -> None:
     dirty = [i for i, c in enumerate(nb.cells)
              if c.cell_type == "code" and (c.get("outputs") or c.get("execution_count") is not None)]
     assert not dirty, f"{path.name}: cells {dirty} carry outputs or execution counts (clear them before committing)"
+
+
+def test_the_docs_builds_run_is_taken_only_when_current(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """``bundled`` reuses the docs build's executed copy only for the same code, every cell run,
+    a ``force`` build newer than every source; anything else runs the notebook again."""
+    html, executed = tmp_path / "html", tmp_path / "jupyter_execute"
+    (html / "notebooks").mkdir(parents=True)
+    executed.mkdir()
+    monkeypatch.setattr(docs_build, "DOCS_HTML", html)
+    monkeypatch.setattr(docs_build, "EXECUTED", executed)
+    for nb in docs_build.notebooks():
+        (html / "notebooks" / f"{nb.stem}.html").write_text("page")
+    (html / "index.html").write_text("index")
+    (html / ".nb_execution_mode").write_text("force")
+    path = NOTEBOOKS[0]
+    nb = nbformat.read(path, as_version=4)
+    for i, cell in enumerate(c for c in nb.cells if c.cell_type == "code"):
+        cell.execution_count = i + 1
+
+    def taken(copy: nbformat.NotebookNode) -> bool:
+        nbformat.write(copy, executed / path.name)
+        return docs_build.executed_copy(path) is not None
+
+    assert taken(nb)
+    other = nbformat.from_dict(nb)
+    next(c for c in other.cells if c.cell_type == "code").source += "\nx = 1"
+    assert not taken(other)                       # other code than the committed notebook's
+    unrun = nbformat.from_dict(nb)
+    next(c for c in unrun.cells if c.cell_type == "code" and c.source.strip()).execution_count = None
+    assert not taken(unrun)                       # a cell that did not run
+    (html / ".nb_execution_mode").write_text("cache")
+    assert not taken(nb)                          # a build that may hold older runs
+    (html / ".nb_execution_mode").write_text("force")
+    assert taken(nb)
+    os.utime(html / "index.html", (0, 0))
+    assert not taken(nb)                          # a source changed after the build

@@ -17,8 +17,6 @@ reason, except with ``IKTEACH_REQUIRE_BROWSER=1`` (CI), where a missing tool or 
 
 from __future__ import annotations
 
-import contextlib
-import fcntl
 import json
 import os
 import secrets
@@ -36,6 +34,7 @@ from pathlib import Path
 from typing import Any
 from urllib.parse import urlparse
 
+import docs_build
 import pytest
 
 from .contract import IKTEACH_ENV, INTERACTIVE_NOTEBOOK
@@ -62,9 +61,7 @@ def unavailable(reason: str) -> None:
     pytest.skip(reason)
 
 
-def notebooks() -> list[Path]:
-    """The course notebooks, as the docs build and the site see them."""
-    return sorted(NOTEBOOKS.glob("[0-9]*.ipynb"))
+notebooks = docs_build.notebooks
 
 
 def interactive_notebook() -> Path:
@@ -238,63 +235,21 @@ def start_server(cmd: list[str], ready_url: str, log_path: Path, *, cwd: Path, e
         time.sleep(0.25)
 
 
-DOCS_BUILD_CMD = ["-m", "sphinx", "-W", "--keep-going", "-q", "-b", "html", "docs", "docs/_build/html"]
-
-
-def docs_out_of_date() -> str | None:
-    """Why ``docs/_build/html`` must be (re)built, or ``None`` when it is newer than its sources."""
-    index = DOCS_HTML / "index.html"
-    if not index.is_file():
-        return f"{index.relative_to(REPO)} is missing"
-    missing = [nb.name for nb in notebooks() if not (DOCS_HTML / "notebooks" / f"{nb.stem}.html").is_file()]
-    if missing:
-        return f"the site has no page for {missing}"
-    built = index.stat().st_mtime
-    sources = [*notebooks(), *(REPO / "docs").glob("*.md"), *(REPO / "docs").glob("*.py"),
-               *(REPO / "docs" / "_static").glob("*.*"), *(REPO / "ikteach").glob("*.py")]
-    newer = [p.relative_to(REPO).as_posix() for p in sources if p.stat().st_mtime > built]
-    return f"{newer[:3]} changed since the site was built" if newer else None
-
-
-@contextlib.contextmanager
-def _docs_lock() -> Iterator[None]:
-    """An exclusive lock on ``docs/_build/.build.lock`` (held while one worker checks and builds)."""
-    lock = DOCS_HTML.parent / ".build.lock"
-    lock.parent.mkdir(parents=True, exist_ok=True)
-    with lock.open("w") as fh:
-        fcntl.flock(fh, fcntl.LOCK_EX)
-        try:
-            yield
-        finally:
-            fcntl.flock(fh, fcntl.LOCK_UN)
-
-
 def _build_docs_if_needed(tmp_path_factory: pytest.TempPathFactory) -> None:
-    why = docs_out_of_date()
-    if why is None:
-        return
     try:
-        import myst_nb  # noqa: F401
-        import sphinx  # noqa: F401
-    except ImportError:
-        unavailable(f"the docs need building ({why}) but Sphinx/myst-nb are not installed "
-                    '(pip install -e ".[docs]")')
-    log = tmp_path_factory.mktemp("docs-build") / "sphinx.log"
-    with log.open("wb") as out:
-        proc = subprocess.run([sys.executable, *DOCS_BUILD_CMD], cwd=REPO, stdout=out, stderr=subprocess.STDOUT,
-                              stdin=subprocess.DEVNULL, timeout=1500, check=False)
-    if proc.returncode != 0:
-        tail = "\n".join(log.read_text(errors="replace").splitlines()[-40:])
-        pytest.fail(f"building the docs ({why}) failed with exit {proc.returncode}:\n{tail}", pytrace=False)
+        docs_build.build_if_needed(tmp_path_factory.mktemp("docs-build") / "sphinx.log")
+    except docs_build.DocsUnavailable as exc:
+        unavailable(str(exc))
+    except docs_build.DocsBuildFailed as exc:
+        pytest.fail(str(exc), pytrace=False)
 
 
 @pytest.fixture(scope="session")
 def docs_site(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
     """Base URL (ending in ``/``) of the built site, served locally. The site is built first
-    (``python -m sphinx -W -b html docs docs/_build/html``) when it is missing or out of date: by
-    one pytest-xdist worker at a time (a file lock), so the workers share one build."""
-    with _docs_lock():
-        _build_docs_if_needed(tmp_path_factory)
+    (``tests/docs_build.py``) when it is missing or out of date: by one pytest-xdist worker at a
+    time (a file lock), so the workers share one build."""
+    _build_docs_if_needed(tmp_path_factory)
     port = free_port()
     url = f"http://127.0.0.1:{port}/"
     server = start_server([sys.executable, "-m", "http.server", str(port), "--bind", "127.0.0.1"], url,
