@@ -1,11 +1,13 @@
 """The classroom app with kernels (``ikteach app --voila``: Voilà on the packaged page) in a real browser.
 
-One server for the module, warmed up (its preheated kernel has run the page). Then: the first view
-within 3 s; only a title, help and the panel (no code, no repr, no exercise output); a key press on
-a target slider, a drag of the red ball (the view changes *during* the drag) and a method change
-after convergence change what the page shows, as the same panel computes in-process; an orbit
-changes the view without a websocket frame to the kernel; no request leaves the machine; 20 visits
-leave at most 2 kernels running; at 390 px wide nothing is cut or hidden.
+One server for the module, warmed up (its preheated kernel has run the page). Then: the first
+view appears (how long it takes is ``benchmarks/bench_class.py``'s business, not a test's); only
+a title, help and the panel (no code, no repr, no exercise output); a key press on a target
+slider, a drag of the red ball (the view changes *during* the drag) and a method change after
+convergence change what the page shows, as the same panel computes in-process; an orbit changes
+the view without a websocket frame to the kernel; no request leaves the machine; 10 visits (tabs
+opened and closed one after another) leave at most 2 kernels running; at 390 px wide nothing is
+cut or hidden.
 """
 
 from __future__ import annotations
@@ -179,9 +181,14 @@ def test_app_at_390px(classroom: Server, browser: Any, shoot: Any) -> None:
         context.close()
 
 
-def test_twenty_visits_leave_at_most_two_kernels(classroom: Server, browser: Any) -> None:
+VISITS = 10  # each a kernel: more than the preheated pool (2) plus what one visit can leave behind
+
+
+def test_closed_visits_leave_at_most_two_kernels(classroom: Server, browser: Any) -> None:
+    """``VISITS`` tabs opened and closed in turn: the kernels of closed tabs are shut down, so at
+    most the preheated pool (2) is left, however many visits there were."""
     external: list[str] = []
-    for _ in range(20):
+    for _ in range(VISITS):
         context = browser.new_context(viewport={"width": 1280, "height": 900})
         page = context.new_page()
         page.on("request", lambda req: None if req.url.startswith(("http://127.0.0.1", "data:", "blob:"))
@@ -190,5 +197,5 @@ def test_twenty_visits_leave_at_most_two_kernels(classroom: Server, browser: Any
         page.close(run_before_unload=True)  # the tab closes (as a person closes it: unload handlers run)
         context.close()
     V.wait(lambda: kernels(classroom) <= 2, 90, "at most 2 kernels", interval=0.5)
-    print(f"kernels after 20 visits: {kernels(classroom)}")
+    print(f"kernels after {VISITS} visits: {kernels(classroom)}")
     assert external == [], f"requests to outside hosts: {sorted(set(external))[:5]}"
