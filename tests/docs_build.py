@@ -1,4 +1,4 @@
-"""The one docs build the tests share: ``python -m sphinx -W -j auto -b html docs docs/_build/html``.
+"""The one docs build the tests share: ``python -m sphinx -W -j N -b html docs docs/_build/html``.
 
 The build executes every course notebook from a fresh kernel on the bundled skeleton (myst-nb,
 ``nb_execution_raise_on_error``: a cell error fails it) and keeps each executed copy in
@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import contextlib
 import fcntl
+import os
 import subprocess
 import sys
 from collections.abc import Iterator
@@ -29,7 +30,10 @@ DOCS = REPO / "docs"
 DOCS_HTML = DOCS / "_build" / "html"
 EXECUTED = DOCS / "_build" / "jupyter_execute" / "notebooks"
 NOTEBOOKS = REPO / "notebooks"
-BUILD_CMD = ["-m", "sphinx", "-W", "--keep-going", "-j", "auto", "-q", "-b", "html", "docs", "docs/_build/html"]
+#: ``-j`` twice the cores: Sphinx reads in chunks of (documents / processes) in name order and the
+#: notebooks sort together, so ``-j auto`` on 2 cores gave one process 10 of the 11 notebooks
+BUILD_CMD = ["-m", "sphinx", "-W", "--keep-going", "-j", str(2 * (os.cpu_count() or 1)), "-q", "-b", "html", "docs",
+             "docs/_build/html"]
 #: what a site page is built from: a change to any of these makes the build out of date
 SOURCE_SUFFIXES = (".py", ".js", ".css", ".json", ".html", ".asf", ".amc", ".bvh")
 
