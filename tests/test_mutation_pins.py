@@ -183,9 +183,15 @@ def test_the_old_names_warn_with_their_words() -> None:
 
 @pytest.mark.skipif(_UNDER_MUTMUT, reason="under mutmut every call goes through a trampoline (two more frames)")
 def test_an_old_name_is_reported_at_the_callers_line() -> None:
+    J, e = np.eye(3), np.ones(3)
     with pytest.warns(DeprecationWarning) as got:
-        ik.pinv_matrix(np.eye(3), tol=0.5)
-    assert [w.filename for w in got] == [__file__]
+        ik.pinv_matrix(J, tol=0.5)                    # a function
+        ik.SOLVERS["pinv"](J, e, tol=0.5)             # a rule, through Rule.__call__
+        ik.SOLVERS["pinv_nullspace"](J, e, tol=0.5)
+        damping = ik.SOLVERS["lm_chan"].damping
+        assert damping is not None
+        damping(0.5, lam=2.0)
+    assert [(w.filename, w.lineno) for w in got] == [(__file__, got[0].lineno + k) for k in (0, 1, 2, 5)]
 
 
 @pytest.mark.parametrize(("kw", "words"), [

@@ -22,6 +22,7 @@ Levenberg–Marquardt method*, IEEE T-RO 27(5) (2011).
 from __future__ import annotations
 
 import math
+import sys
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -164,7 +165,18 @@ def transpose(J: Array, e: Array, **_: object) -> Array:
 
 def _renamed(fn: str, old: str, new: str) -> None:
     warnings.warn(f"{fn}: `{old}` is now called `{new}` (the old name goes in the next release)",
-                  DeprecationWarning, stacklevel=3)
+                  DeprecationWarning, stacklevel=_callers_level())
+
+
+def _callers_level() -> int:
+    """The ``stacklevel`` of the first frame outside ``ikteach`` for a ``warnings.warn`` in the
+    caller of this function: the user's line, whether a rule is called as a function, through its
+    :class:`Rule` or through the library (Python shows a :class:`DeprecationWarning` only when it
+    points at the user's code)."""
+    level, frame = 1, sys._getframe(1)
+    while frame.f_back is not None and frame.f_globals.get("__name__", "").split(".")[0] == "ikteach":
+        frame, level = frame.f_back, level + 1
+    return level
 
 
 @rule("pinv")
