@@ -5,8 +5,10 @@
 Starts ``ikteach app`` on a free loopback port, then, in one headless Chromium (Debian's
 ``/usr/bin/chromium``), opens ``--n`` browser contexts that all load the page at once and measures:
 
-* **time to the panel** per visitor: from the navigation to the panel drawn (the view's first frame
-  and the readout visible), median / p90 / max, and how many got it within 10 s;
+* **time to the panel** per visitor: from the start of its page's navigation to the panel working
+  (marked ready, the view's first frame drawn and the readout's solve shown), noted by the page
+  itself (``performance.now()``, a MutationObserver added before the page loads), median / p90 /
+  max, and how many got it within 10 s;
 * **input → pose** per visitor while every visitor drags the red ball for ``--drag-s`` seconds
   (mouse moves go round the visitors): in the page, the time from a ``pointermove`` to the next
   frame the view draws (``data-frames`` of ``.ikteach-view`` changes) and to the next readout
@@ -61,6 +63,24 @@ PROBE = """
   }).observe(readout, { subtree: true, childList: true, characterData: true });
   return true;
 }
+"""
+
+
+# In each page, from its first byte: the time (performance.now(), from the navigation's start) at
+# which the panel is working — marked ready, the view's first frame drawn, the readout's solve
+# shown. A MutationObserver notes it, so the benchmark does not poll 30 pages (that polling, 20
+# evaluations a second per page, competed with the pages for the same 2 cores).
+READY = """
+(() => {
+  const ready = () => !!document.querySelector('#panel[data-ready="1"]')
+    && +(document.querySelector('.ikteach-view')?.dataset.frames || 0) > 0
+    && !!document.querySelector('.ikteach-readout .ikteach-iterations');
+  const watch = new MutationObserver(() => {
+    if (window.__panelAt === undefined && ready()) { window.__panelAt = performance.now(); watch.disconnect(); }
+  });
+  watch.observe(document, { subtree: true, childList: true, attributes: true,
+                            attributeFilter: ['data-ready', 'data-frames'] });
+})();
 """
 
 
@@ -158,21 +178,19 @@ def visitors(url: str, n: int, drag_s: float) -> dict[str, Any]:
     with sync_playwright() as pw:
         browser = pw.chromium.launch(executable_path=CHROMIUM, headless=True, args=ARGS)
         contexts = [browser.new_context(viewport={"width": 1100, "height": 900}) for _ in range(n)]
+        for c in contexts:
+            c.add_init_script(READY)
         pages = [c.new_page() for c in contexts]
-        t_nav = []
         for pg in pages:  # all of them load at once
-            t_nav.append(time.monotonic())
             pg.goto(url, wait_until="commit", timeout=300_000)
         ready: list[float | None] = [None] * n
         deadline = time.monotonic() + 240
         while time.monotonic() < deadline and any(r is None for r in ready):
+            time.sleep(0.5)  # each page notes its own time; asking 2x a second costs the pages nothing
             for k, pg in enumerate(pages):
-                if ready[k] is None and pg.evaluate(
-                        "() => !!document.querySelector('#panel[data-ready=\"1\"]') && "
-                        "+(document.querySelector('.ikteach-view')?.dataset.frames || 0) > 0 && "
-                        "!!document.querySelector('.ikteach-readout .ikteach-iterations')"):
-                    ready[k] = time.monotonic() - t_nav[k]
-            time.sleep(0.05)
+                if ready[k] is None:
+                    at = pg.evaluate("() => window.__panelAt ?? null")
+                    ready[k] = None if at is None else float(at) / 1000.0
         got = [r for r in ready if r is not None]
         out["panel_s"] = got
         out["panel_missing"] = n - len(got)

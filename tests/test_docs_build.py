@@ -7,6 +7,7 @@ The full site (notebooks executed) is checked in a browser by ``tests/browser/te
 
 from __future__ import annotations
 
+import fcntl
 import html
 import inspect
 import os
@@ -39,17 +40,33 @@ def _build(out: Path, *args: str, **env: str) -> Path:
     return out
 
 
+def _once(tmp_path_factory: pytest.TempPathFactory, name: str, *args: str, **env: str) -> Path:
+    """:func:`_build` once per test run: under pytest-xdist the workers share the build (a file
+    lock in the run's common temporary folder), so a module-scoped site is not built per worker."""
+    run = os.environ.get("PYTEST_XDIST_TESTRUNUID")
+    if run is None:
+        return _build(tmp_path_factory.mktemp(name) / "html", *args, **env)
+    root = tmp_path_factory.getbasetemp().parent / f"sites-{run}" / name
+    root.mkdir(parents=True, exist_ok=True)
+    with (root / ".lock").open("w") as fh:
+        fcntl.flock(fh, fcntl.LOCK_EX)
+        if not (root / "built").is_file():
+            _build(root / "html", *args, **env)
+            (root / "built").touch()
+    return root / "html"
+
+
 @pytest.fixture(scope="module")
 def teacher_site(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    return _build(tmp_path_factory.mktemp("teacher") / "html", "-t", "teacher",
-                  IKTEACH_REPOSITORY_URL="https://github.com/example-school/ik-course",
-                  IKTEACH_REPOSITORY_BRANCH="spring", IKTEACH_JUPYTERHUB_URL="https://hub.example.edu",
-                  IKTEACH_JUPYTERLAB_URL="http://localhost:8899/lab/tree/course/")
+    return _once(tmp_path_factory, "teacher", "-t", "teacher",
+                 IKTEACH_REPOSITORY_URL="https://github.com/example-school/ik-course",
+                 IKTEACH_REPOSITORY_BRANCH="spring", IKTEACH_JUPYTERHUB_URL="https://hub.example.edu",
+                 IKTEACH_JUPYTERLAB_URL="http://localhost:8899/lab/tree/course/")
 
 
 @pytest.fixture(scope="module")
 def student_site(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    return _build(tmp_path_factory.mktemp("student") / "html")
+    return _once(tmp_path_factory, "student")
 
 
 def test_launch_buttons_follow_the_teachers_settings(teacher_site: Path) -> None:
