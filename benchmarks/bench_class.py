@@ -1,9 +1,11 @@
 """Benchmark: a class of N browsers against ``ikteach app`` (the reach page without kernels).
 
-    python benchmarks/bench_class.py [--n 30] [--drag-s 10] [--fetches 300] [--asf F --amc F --scale S]
+    python benchmarks/bench_class.py [--n 30] [--browsers 1] [--drag-s 10] [--fetches 300] [--asf F --amc F --scale S]
 
 Starts ``ikteach app`` on a free loopback port, then, in one headless Chromium (Debian's
-``/usr/bin/chromium``), opens ``--n`` browser contexts that all load the page at once and measures:
+``/usr/bin/chromium``; ``--browsers K`` spreads the contexts over K of them, ``--browsers N`` gives
+each visitor its own browser and GPU process, as students' laptops have), opens ``--n`` browser
+contexts that all load the page at once and measures:
 
 * **time to the panel** per visitor: from the start of its page's navigation to the panel working
   (marked ready, the view's first frame drawn and the readout's solve shown), noted by the page
@@ -171,13 +173,13 @@ def ball(page: Any) -> tuple[float, float]:
     return float(p["x"]), float(p["y"])
 
 
-def visitors(url: str, n: int, drag_s: float) -> dict[str, Any]:
+def visitors(url: str, n: int, drag_s: float, browsers: int = 1) -> dict[str, Any]:
     from playwright.sync_api import sync_playwright
 
     out: dict[str, Any] = {}
     with sync_playwright() as pw:
-        browser = pw.chromium.launch(executable_path=CHROMIUM, headless=True, args=ARGS)
-        contexts = [browser.new_context(viewport={"width": 1100, "height": 900}) for _ in range(n)]
+        launched = [pw.chromium.launch(executable_path=CHROMIUM, headless=True, args=ARGS) for _ in range(browsers)]
+        contexts = [launched[k % browsers].new_context(viewport={"width": 1100, "height": 900}) for k in range(n)]
         for c in contexts:
             c.add_init_script(READY)
         pages = [c.new_page() for c in contexts]
@@ -217,7 +219,8 @@ def visitors(url: str, n: int, drag_s: float) -> dict[str, Any]:
         out["moves"] = sum(s["moves"] for s in stats)
         for c in contexts:
             c.close()
-        browser.close()
+        for b in launched:
+            b.close()
     return out
 
 
@@ -226,6 +229,9 @@ def main() -> None:
     ap.add_argument("--n", type=int, default=30, help="browser contexts (default 30, at most 60)")
     ap.add_argument("--drag-s", type=float, default=10.0, help="seconds every visitor drags (default 10)")
     ap.add_argument("--fetches", type=int, default=300, help="concurrent plain HTTP fetches (default 300)")
+    ap.add_argument("--browsers", type=int, default=1,
+                    help="Chromium processes the contexts are spread over (default 1; --browsers N: one each, "
+                         "as a class of students has, each with its own GPU process)")
     ap.add_argument("--asf")
     ap.add_argument("--amc")
     ap.add_argument("--scale")
@@ -243,9 +249,10 @@ def main() -> None:
         ok, secs = fetches(url, n_fetch)
         print(f"{n_fetch} concurrent fetches of the page and its assets: {ok} served with the right bytes "
               f"in {secs:.2f} s")
-        r = visitors(url, n, a.drag_s)
+        r = visitors(url, n, a.drag_s, max(1, min(a.browsers, n)))
         p = r["panel_s"]
-        print(f"{n} visitors at once: panel for {len(p)} (missing {r['panel_missing']}); time to panel median "
+        print(f"{n} visitors at once in {max(1, min(a.browsers, n))} browser(s): panel for {len(p)} "
+              f"(missing {r['panel_missing']}); time to panel median "
               f"{statistics.median(p):.2f} s, p90 {pct(p, 0.9):.2f} s, max {max(p):.2f} s; "
               f"within 10 s: {sum(t <= 10 for t in p)}")
         f, ro = r["frame_ms"], r["readout_ms"]
