@@ -195,6 +195,7 @@ class ReachView {
     this.ctl = {};                     // the panel's widget models by role (SkeletonView.controls)
     this.good = {};                    // the last good value of each setting
     this.sliders = [];                 // the target's x, y, z sliders
+    this.unsaved = new Set();          // the sliders set since the kernel last heard of them
     this.clip = { frames: null };      // the poses *play* and the frame slider show
     this.want = null;                  // the strongest solve asked for in this frame
     this.raf = 0;
@@ -299,11 +300,21 @@ class ReachView {
     this.syncSliders();  // (after the pose is drawn: the pose first)
   }
 
-  // the x, y, z sliders show the target (only those that changed; the kernel ignores them)
+  // the x, y, z sliders show the target (only those that changed) in every frame; the kernel (which
+  // only keeps them: it solves the page's requests) hears of them at once, but while a drag goes
+  // on only with the text (every DRAG_TEXT_MS) and at the release: a message a frame to the kernel
+  // costs its answer and two status messages back, and the CPU the page's frames need
   syncSliders() {
     this.sliders.forEach((m, k) => {
-      if (m.get("value") !== this.st.cur[k]) { m.set("value", this.st.cur[k]); m.save_changes(); }
+      if (m.get("value") !== this.st.cur[k]) { m.set("value", this.st.cur[k]); this.unsaved.add(m); }
     });
+    if (!this.dragging) this.saveSliders();
+  }
+
+  saveSliders() {
+    for (const m of this.unsaved) m.save_changes();
+    if (this.unsaved.size) this.root.dataset.sliderSaves = String(+(this.root.dataset.sliderSaves || 0) + 1);
+    this.unsaved.clear();
   }
 
   // the checked target, or null (and a message: the pose stays)
@@ -385,6 +396,7 @@ class ReachView {
     this.setWidget("curve", "value", errorCurveSvg(r.errors, this.good.tol, this.unit()));
     this.setIterations(Math.max(r.errors.length - 1, 0));
     this.writeStatus();
+    this.saveSliders();
   }
 
   // the play widget and the frame slider span the iterations 0 … n of the last solve, at n
@@ -580,7 +592,7 @@ class ReachView {
   // the solve, the sliders and the drawing follow once per animation frame
   onPointerDown(ev) {
     if (ev.button !== 0 || !this.scene.hitsTarget(ev)) return;
-    this.dragging = { id: ev.pointerId };
+    this.dragging = { id: ev.pointerId };  // (hitsTarget read the canvas's box: the drag uses it)
     this.scene.controls.enabled = false;
     try { this.host.setPointerCapture(ev.pointerId); } catch (e) { /* a pointer no longer active */ }
     this.root.dataset.dragging = "1";
@@ -589,7 +601,7 @@ class ReachView {
 
   onPointerMove(ev) {
     if (!this.dragging || ev.pointerId !== this.dragging.id) return;
-    const p = this.scene.pointOnPlane(ev, this.scene.target.position);
+    const p = this.scene.pointOnPlane(ev, this.scene.target.position, true);
     if (p) this.moveTo([p.x, p.y, p.z]);
   }
 
@@ -600,6 +612,7 @@ class ReachView {
     this.root.dataset.dragging = "";
     const q = this.text;
     if (q.timer) { clearTimeout(q.timer); q.timer = 0; this.flushResult(); }  // the last solve's text now
+    this.saveSliders();
     try { this.host.releasePointerCapture(ev.pointerId); } catch (e) { /* already released */ }
   }
 
@@ -621,6 +634,8 @@ class ReachView {
     host.addEventListener("pointerup", (ev) => this.endDrag(ev));
     host.addEventListener("pointercancel", (ev) => this.endDrag(ev));
     host.addEventListener("keydown", (ev) => this.onKey(ev));
+    this.onScroll = () => { this.scene.rectStale = true; };
+    window.addEventListener("scroll", this.onScroll, { capture: true, passive: true });
     model.on("change:gen", () => this.onKernelTarget());
     model.on("change:points", () => this.onKernelPose());
     model.on("change:chain_model change:page_solve", () => { this.makeSolver(); this.writeStatus(); });
@@ -664,6 +679,7 @@ class ReachView {
     if (this.raf) cancelAnimationFrame(this.raf);
     clearTimeout(this.text.timer);
     if (this.ro) this.ro.disconnect();
+    window.removeEventListener("scroll", this.onScroll, { capture: true });
     this.unwatch();
     this.scene.dispose();
   }

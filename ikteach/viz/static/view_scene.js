@@ -116,6 +116,7 @@ export class SkeletonScene {
     const w = Math.max(120, Math.floor(width));
     const h = Math.floor(w * this.model.get("aspect"));
     this.renderer.setSize(w, h, true);
+    this.rectStale = true;
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
     this.draw("resize");
@@ -218,9 +219,21 @@ export class SkeletonScene {
     root.dispatchEvent(new CustomEvent("ikteach-rendered", { detail: { why: this.why, t: performance.now() } }));
   }
 
-  // The point under the pointer in the plane facing the camera through `through`, or null.
-  pointOnPlane(ev, through) {
-    const rect = this.canvas.getBoundingClientRect();
+  // The canvas's box on screen (client pixels). Reading it makes the browser lay the page out
+  // first when anything changed since the last frame (with a kernel: a widget a message updated),
+  // so a drag reads it once, at the press, and again only after a scroll or a resize (`rectStale`).
+  rect(cached = false) {
+    if (!cached || !this.box || this.rectStale) {
+      this.box = this.canvas.getBoundingClientRect();
+      this.rectStale = false;
+    }
+    return this.box;
+  }
+
+  // The point under the pointer in the plane facing the camera through `through`, or null
+  // (`cached`: the canvas's box read at the drag's press, see rect()).
+  pointOnPlane(ev, through, cached = false) {
+    const rect = this.rect(cached);
     const ndc = new Vector2(((ev.clientX - rect.left) / rect.width) * 2 - 1, -((ev.clientY - rect.top) / rect.height) * 2 + 1);
     const ray = new Raycaster();
     ray.setFromCamera(ndc, this.camera);
@@ -241,7 +254,7 @@ export class SkeletonScene {
   }
 
   hitsTarget(ev) {
-    const rect = this.canvas.getBoundingClientRect();
+    const rect = this.rect();
     const ndc = new Vector2(((ev.clientX - rect.left) / rect.width) * 2 - 1, -((ev.clientY - rect.top) / rect.height) * 2 + 1);
     const ray = new Raycaster();
     ray.setFromCamera(ndc, this.camera);
