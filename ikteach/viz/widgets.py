@@ -436,11 +436,10 @@ class ReachPanel:
             return
         answer = {"seq": seq, "theta": [float(a) for a in res.pose.theta], "reason": str(res.reason),
                   "iterations": int(res.iterations), "error": float(res.error), "ms": self.state.last_solve_ms}
-        # the page shows its own solve (newer than this one by now): the kernel keeps the numbers
+        # the page shows its own solve (newer than this one by now): the kernel keeps the numbers;
+        # the play widget and the iteration slider are the page's (it saves them with its text)
         self._show_pose(ack=seq, by="page", answer=answer)
         self.errors = np.asarray(res.history.error, dtype=float)
-        n = len(res.history.error) - 1
-        self._set_frames(n, n)
         self._write_readout(res, "", widget=False)
 
     def _on_param(self, key: ParamKey, value: Any) -> None:
@@ -483,12 +482,20 @@ class ReachPanel:
         if self._quiet or self.state.result is None or self.state.result.history.poses is None:
             return
         k = int(change["new"])
+        if self._page_keeps_frame(k):
+            return
         self._shown = self.state.frame_theta(k)
         self._show_errors(self.state.result.history.error, k)
         if self.mpl is not None:
             self.mpl.show(self._shown, self.state.target)
         elif not self.browser_view.frames:
             self._send_frames()  # the page shows frame k from these, with no round trip per frame
+
+    def _page_keeps_frame(self, k: int) -> bool:
+        """A page that solves moved the iteration slider to the end of its own solve (``k`` = its
+        max, no clip shown): the pose it shows already, nothing for the kernel to draw or send."""
+        return (self.page_solves and _from_frontend(self.frame_w) and k == self.frame_w.max
+                and not self.browser_view.frames)
 
     def _send_frames(self) -> None:
         res = self.state.result
@@ -509,8 +516,9 @@ class ReachPanel:
                         w.value, w.max = k, n
 
     def _on_player(self, change: Any) -> None:
-        # jslink drives the slider in the browser; in plain Python keep them together too
-        if self.frame_w.value != change["new"]:
+        # jslink drives the slider in the browser (and the page sends its value too); in plain
+        # Python keep them together here
+        if self.frame_w.value != change["new"] and not _from_frontend(self.player):
             self.frame_w.value = change["new"]
 
     # -- actions (also the public API) ----------------------------------------------------------
@@ -587,9 +595,8 @@ class ReachPanel:
             return False
         if self.mpl is None:
             self._send_frames()
-        with self._hold():
-            self.player.value = 0
-            self.frame_w.value = 0
+        # (a page that solves set the iteration count of its own solve: the kernel's is this one's)
+        self._set_frames(len(self.state.result.history.error) - 1, 0)
         self._on_frame({"new": 0})
         self.player.playing = True
         return True

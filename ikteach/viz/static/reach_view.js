@@ -399,13 +399,18 @@ class ReachView {
     this.saveSliders();
   }
 
-  // the play widget and the frame slider span the iterations 0 … n of the last solve, at n
+  // the play widget and the frame slider span the iterations 0 … n of the last solve, at n. With a
+  // kernel they are saved to it (it plays the last solve when *play* is pressed), in two steps —
+  // first what keeps value ≤ max on both (the max when it grows, else the value), then the other —
+  // so that neither the kernel nor the page's jslink between the two ever clamps a value to an old
+  // max and writes it back; the kernel's answers leave them alone (it does not draw them)
   setIterations(n) {
-    for (const name of ["player", "frame"]) {
-      const m = this.ctl[name];
-      if (!m) continue;
-      if (name === "player" && m.get("playing")) m.set("playing", false);
-      if (n >= m.get("max")) { m.set("max", n); m.set("value", n); } else { m.set("value", n); m.set("max", n); }
+    const ms = ["player", "frame"].map((name) => this.ctl[name]).filter(Boolean);
+    if (this.ctl.player && this.ctl.player.get("playing")) this.ctl.player.set("playing", false);
+    const order = ms.map((m) => (n >= m.get("max") ? ["max", "value"] : ["value", "max"]));
+    for (const step of [0, 1]) {
+      ms.forEach((m, i) => { if (m.get(order[i][step]) !== n) m.set(order[i][step], n); });
+      if (this.live) for (const m of ms) m.save_changes();
     }
   }
 
@@ -639,7 +644,9 @@ class ReachView {
     model.on("change:gen", () => this.onKernelTarget());
     model.on("change:points", () => this.onKernelPose());
     model.on("change:chain_model change:page_solve", () => { this.makeSolver(); this.writeStatus(); });
-    model.on("change:frame", () => this.onPose());
+    // (the frame index follows the iteration slider by a jslink, also when the page or the kernel
+    // only moves that slider to the end of a new solve: that pose is drawn already)
+    model.on("change:frame", () => { if (this.clip.frames) this.onPose(); });
     model.on("change:frames", () => this.onFrames());
     for (const key of ["jac", "show_jac", "ell", "show_ell"]) model.on(`change:${key}`, () => this.onPose());
     model.on("change:ack", () => { this.root.dataset.ack = String(model.get("ack")); this.link.acked(); });
