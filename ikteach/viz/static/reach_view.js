@@ -195,7 +195,6 @@ class ReachView {
     this.ctl = {};                     // the panel's widget models by role (SkeletonView.controls)
     this.good = {};                    // the last good value of each setting
     this.sliders = [];                 // the target's x, y, z sliders
-    this.unsaved = new Set();          // the sliders set since the kernel last heard of them
     this.clip = { frames: null };      // the poses *play* and the frame slider show
     this.want = null;                  // the strongest solve asked for in this frame
     this.raf = 0;
@@ -300,21 +299,18 @@ class ReachView {
     this.syncSliders();  // (after the pose is drawn: the pose first)
   }
 
-  // the x, y, z sliders show the target (only those that changed) in every frame; the kernel (which
-  // only keeps them: it solves the page's requests) hears of them at once, but while a drag goes
-  // on only with the text (every DRAG_TEXT_MS) and at the release: a message a frame to the kernel
-  // costs its answer and two status messages back, and the CPU the page's frames need
-  syncSliders() {
+  // the x, y, z sliders show the target (only those that changed); while a drag goes on they
+  // follow with the text (every DRAG_TEXT_MS: `force`) and at the release, not in every frame:
+  // setting a slider makes its view snap the value onto its grid and send it to the kernel, which
+  // answers with two status messages (with a kernel, up to nine messages a frame and the CPU the
+  // page's frames need; the kernel only keeps the sliders: it solves the page's requests)
+  syncSliders(force = false) {
+    if (this.dragging && !force) return;
+    let changed = false;
     this.sliders.forEach((m, k) => {
-      if (m.get("value") !== this.st.cur[k]) { m.set("value", this.st.cur[k]); this.unsaved.add(m); }
+      if (m.get("value") !== this.st.cur[k]) { m.set("value", this.st.cur[k]); m.save_changes(); changed = true; }
     });
-    if (!this.dragging) this.saveSliders();
-  }
-
-  saveSliders() {
-    for (const m of this.unsaved) m.save_changes();
-    if (this.unsaved.size) this.root.dataset.sliderSaves = String(+(this.root.dataset.sliderSaves || 0) + 1);
-    this.unsaved.clear();
+    if (changed) setData(this.root, "sliderSyncs", String(+(this.root.dataset.sliderSyncs || 0) + 1));
   }
 
   // the checked target, or null (and a message: the pose stays)
@@ -396,7 +392,7 @@ class ReachView {
     this.setWidget("curve", "value", errorCurveSvg(r.errors, this.good.tol, this.unit()));
     this.setIterations(Math.max(r.errors.length - 1, 0));
     this.writeStatus();
-    this.saveSliders();
+    this.syncSliders(true);
   }
 
   // the play widget and the frame slider span the iterations 0 … n of the last solve, at n. With a
@@ -617,7 +613,7 @@ class ReachView {
     this.root.dataset.dragging = "";
     const q = this.text;
     if (q.timer) { clearTimeout(q.timer); q.timer = 0; this.flushResult(); }  // the last solve's text now
-    this.saveSliders();
+    this.syncSliders();
     try { this.host.releasePointerCapture(ev.pointerId); } catch (e) { /* already released */ }
   }
 
