@@ -395,19 +395,25 @@ class ReachView {
     this.syncSliders(true);
   }
 
-  // the play widget and the frame slider span the iterations 0 … n of the last solve, at n. With a
-  // kernel they are saved to it (it plays the last solve when *play* is pressed), in two steps —
-  // first what keeps value ≤ max on both (the max when it grows, else the value), then the other —
-  // so that neither the kernel nor the page's jslink between the two ever clamps a value to an old
-  // max and writes it back; the kernel's answers leave them alone (it does not draw them)
+  // the play widget and the iteration slider span the iterations 0 … n of the last solve, at n.
+  // With a kernel they are saved to it (it plays the last solve when *play* is pressed), each in
+  // one message with its max and its value (the kernel sets both before it checks value ≤ max;
+  // two messages would let it clamp the value to the old max and send that back): the slider's
+  // max is set first, unsaved, so that the save of its value by the page's jslink (from the play
+  // widget) carries it. The kernel's answers to page solves leave them alone.
   setIterations(n) {
-    const ms = ["player", "frame"].map((name) => this.ctl[name]).filter(Boolean);
-    if (this.ctl.player && this.ctl.player.get("playing")) this.ctl.player.set("playing", false);
-    const order = ms.map((m) => (n >= m.get("max") ? ["max", "value"] : ["value", "max"]));
-    for (const step of [0, 1]) {
-      ms.forEach((m, i) => { if (m.get(order[i][step]) !== n) m.set(order[i][step], n); });
-      if (this.live) for (const m of ms) m.save_changes();
+    const { player, frame } = this.ctl;
+    if (player && player.get("playing")) player.set("playing", false);
+    const before = frame ? frame.get("value") : null;
+    let unsaved = false;
+    if (frame && frame.get("max") !== n) { frame.set("max", n); unsaved = true; }
+    if (player && (player.get("max") !== n || player.get("value") !== n)) {
+      player.set({ max: n, value: n });
+      if (this.live) player.save_changes();
     }
+    if (frame && before !== n && frame.get("value") === n) unsaved = false;  // the jslink set it and saved
+    else if (frame && frame.get("value") !== n) { frame.set("value", n); unsaved = true; }
+    if (unsaved && this.live) frame.save_changes();
   }
 
   // -- the kernel's answer to a page solve: compared with the page's solve of the same request
