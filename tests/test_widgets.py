@@ -346,6 +346,36 @@ def test_the_page_solves_and_the_kernel_repeats_its_request(humanoid):
     assert p.n_solves == n + 1
 
 
+def as_page_sends(w, **state):
+    """Set ``w``'s traits as a page's update message does (ipywidgets locks them meanwhile)."""
+    w.set_state(state)
+
+
+def test_the_play_widget_and_iteration_slider_are_the_pages_while_it_solves(humanoid):
+    """The kernel's answers to page solves do not touch the play widget or the iteration slider
+    (the page sets them for its own, newer solve, and saves them with its text); the page moving
+    the slider to the end of its solve draws and sends nothing; a scrub does; *play* sets the
+    kernel's count of the solve it plays."""
+    p = browser_panel(humanoid, method="lm", tol=1e-5)
+    v = p.browser_view
+    sent = []
+    v.observe(lambda ch: sent.append(ch["name"]), names=["frames"])
+    p.frame_w.observe(lambda ch: sent.append("frame_w." + ch["name"]), names=["max", "value"])
+    p.player.observe(lambda ch: sent.append("player." + ch["name"]), names=["max", "value"])
+    t = p.target + [0.05, -0.04, 0.02]
+    p._on_view_msg(v, page_request(p, 1, t, max_iter=30), [])
+    res = p.result
+    assert v.ack == 1 and res.iterations > 2 and sent == [], sent
+    curve = p.error_curve.value
+    n = res.iterations - 1  # the page's own solve (newer) took another count
+    as_page_sends(p.frame_w, max=n, value=n)
+    as_page_sends(p.player, max=n, value=n)
+    assert p.frame_w.max == n and p.player.value == n and v.frames == "" and p.error_curve.value == curve
+    as_page_sends(p.frame_w, value=1)  # a person scrubs: the kernel sends its clip
+    assert v.frames != "" and p.error_curve.value != curve
+    assert p.play() is True and p.frame_w.max == p.player.max == res.iterations and p.frame_w.value == 0
+
+
 def test_a_change_from_a_page_that_solves_is_not_solved_again(humanoid):
     p = browser_panel(humanoid)
     p.solve()

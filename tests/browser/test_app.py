@@ -138,6 +138,18 @@ def test_app_page_and_interaction(classroom: Server, page: Any, shoot: Any) -> N
     assert abs(xs - panel.x.value) > 0.5 * panel.x.step, "the x slider did not follow the ball"
     V.check_kernel_agrees(page)  # Voilà: the page solved each move, the kernel repeated them and agrees
 
+    # a fast drag (3 moves a frame for 40 frames): the page solves every frame; to the kernel go its
+    # coalesced solve requests (one in flight) and the sliders, play widget and iteration slider
+    # with the text (twice a second), not a message a frame
+    page.wait_for_timeout(1000)
+    n0 = frames.count()
+    r = page.locator(V.VIEW).first.evaluate(V.DRIVE)
+    sent = frames.count() - n0
+    most = r["ms"] / 500 + 2
+    assert r["solves"] >= 10 and r["poses"] <= r["frames"], r
+    assert sent <= r["acks"] + 2 + 6 * most, f"{sent} websocket frames to the kernel in a drag: {r}"
+    V.check_kernel_agrees(page)
+
     # orbit: the view turns, no message to the kernel
     V.check_orbit_stays_in_browser(page, frames, settle_ms=500)
     shoot(page, "app-after", full_page=True)

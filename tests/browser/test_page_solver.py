@@ -108,45 +108,6 @@ def test_the_page_solves_what_ikteach_solves(pages: Any, page: Any, shoot: Any) 
     assert page.log.errors(lambda m: "favicon" in m) == []
 
 
-DRIVE = """async (e) => {
-  // a drag from the page: three pointer moves per animation frame (a fast mouse) for 40 frames
-  const host = e.querySelector('.ikteach-view-canvas'), p = e.__ikteach.targetScreen();
-  const out = { frames: 0, moves: 0, poses: 0, readout: 0, status: 0 };
-  const ro = document.querySelector('.ikteach-readout'), status = e.querySelector('.ikteach-view-status');
-  const watch = (node, key) => { const mo = new MutationObserver(() => { out[key] += 1; });
-    mo.observe(node, { childList: true, subtree: true, characterData: true }); return mo; };
-  const mos = [watch(ro, 'readout'), watch(status, 'status')];
-  const onFrame = (ev) => { if (ev.detail.why === 'pose') out.poses += 1; };
-  e.addEventListener('ikteach-rendered', onFrame);
-  const opts = (x, y) => ({ bubbles: true, cancelable: true, clientX: x, clientY: y, pointerId: 7,
-                            pointerType: 'mouse', button: 0, buttons: 1, isPrimary: true });
-  const n0 = +(e.dataset.solves || 0);
-  host.dispatchEvent(new PointerEvent('pointerdown', opts(p.x, p.y)));
-  const t0 = performance.now();
-  for (let f = 0; f < 40; f++) {
-    await new Promise((r) => requestAnimationFrame(r));
-    out.frames += 1;
-    for (let k = 0; k < 3; k++) {
-      out.moves += 1;
-      host.dispatchEvent(new PointerEvent('pointermove', opts(p.x - 1.5 * out.moves, p.y - out.moves)));
-    }
-  }
-  await new Promise((r) => requestAnimationFrame(r));
-  out.frames += 1;
-  out.ms = performance.now() - t0;
-  const during = { readout: out.readout, status: out.status };
-  host.dispatchEvent(new PointerEvent('pointerup', opts(p.x, p.y)));
-  await new Promise((r) => setTimeout(r, 0));
-  mos.forEach((mo) => mo.disconnect());
-  e.removeEventListener('ikteach-rendered', onFrame);
-  out.during = during;
-  out.solves = +(e.dataset.solves || 0) - n0;
-  out.iterations = e.__ikteach.st.result.iterations;
-  out.cur = e.__ikteach.st.cur.slice();
-  return out;
-}"""
-
-
 def test_a_drag_solves_once_a_frame_and_announces_sparingly(pages: Any, page: Any) -> None:
     """Several pointer moves in a frame make one solve and one pose drawn in the next; the readout
     and the status line (live regions) are rewritten at most twice a second while the drag goes on
@@ -154,15 +115,46 @@ def test_a_drag_solves_once_a_frame_and_announces_sparingly(pages: Any, page: An
     release; the x slider follows the target."""
     url, _panel = pages
     view = open_page(page, url + "course/")
-    r = view.evaluate(DRIVE)
+    r = view.evaluate(V.DRIVE)
     assert r["solves"] >= 10, f"the drag solved only {r['solves']} times in {r['frames']} frames"
     assert r["solves"] <= r["frames"] < r["moves"], f"more than one solve a frame: {r}"
     assert r["poses"] <= r["frames"], f"more than one pose drawn a frame: {r}"
     most = r["ms"] / 500 + 2  # twice a second, the first write at once and a timer's late one
     assert r["during"]["readout"] <= most and r["during"]["status"] <= most, f"the text was rewritten too often: {r}"
+    # the target sliders follow with the text, not every frame (a slider set is sent to a kernel)
+    assert 1 <= r["during"]["sliders"] <= most, f"the sliders were set {r['during']['sliders']} times: {r}"
     assert f"iterations: {r['iterations']} |" in (view.get_attribute("data-readout") or ""), "the release's text"
     x = C.number(page.locator(C.TARGET_READOUT.format(axis="x")).first.inner_text())
     assert abs(x - r["cur"][0]) < 2e-3, "the x slider does not follow the drag"
+    assert page.log.page_errors == []
+
+
+COUNT_FRAMES = """async (e) => {
+  // the view's frames drawn while the frame index (the iteration slider's jslink) moves twice
+  let n = 0; const on = () => { n += 1; };
+  e.addEventListener('ikteach-rendered', on);
+  const m = e.__ikteach.model, f = m.get('frame');
+  m.set('frame', f + 1); m.set('frame', f + 2);
+  for (let k = 0; k < 3; k++) await new Promise((r) => requestAnimationFrame(r));
+  e.removeEventListener('ikteach-rendered', on);
+  return n;
+}"""
+
+
+def test_the_iteration_index_draws_only_a_clip(pages: Any, page: Any) -> None:
+    """The frame index moving with no clip shown (the page or a kernel setting the iteration slider
+    to the end of a new solve) draws nothing: that pose is on screen already; with the clip *play*
+    made, it draws the iteration."""
+    url, _panel = pages
+    view = open_page(page, url + "course/")
+    n = solves(view)
+    page.locator(V.VIEW + " .ikteach-view-canvas").first.press("ArrowRight")
+    V.wait(lambda: solves(view) > n, 10, "a page solve after a key press")
+    page.wait_for_timeout(200)
+    assert view.evaluate(COUNT_FRAMES) == 0, "the frame index redrew the pose shown"
+    page.get_by_role("button", name="play").first.click()
+    V.wait(lambda: view.evaluate("e => !!e.__ikteach.st.result") and view.evaluate(COUNT_FRAMES) > 0, 10,
+           "a frame of the clip drawn")
     assert page.log.page_errors == []
 
 

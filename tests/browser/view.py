@@ -122,3 +122,47 @@ def check_kernel_agrees(page: Any, timeout: float = 30) -> None:
     status = page.locator(".ikteach-view-status").first.inner_text()
     assert not view.get_attribute("data-disagree"), f"the kernel disagrees with the page: {status}"
     assert float(view.get_attribute("data-kernel-diff") or "inf") <= 1e-9, status
+
+
+#: A drag driven from the page (``view.evaluate(DRIVE)``): three pointer moves per animation frame
+#: (a fast mouse) for 40 frames, then the release. Returned: frames, moves, the poses drawn, the page
+#: solves, the kernel's answers (``acks``), the drag's length (ms), and ``during`` the drag the
+#: rewrites of the readout and of the status line and the syncs of the target sliders.
+DRIVE = """async (e) => {
+  // a drag from the page: three pointer moves per animation frame (a fast mouse) for 40 frames
+  const host = e.querySelector('.ikteach-view-canvas'), p = e.__ikteach.targetScreen();
+  const out = { frames: 0, moves: 0, poses: 0, readout: 0, status: 0 };
+  const ro = document.querySelector('.ikteach-readout'), status = e.querySelector('.ikteach-view-status');
+  const watch = (node, key) => { const mo = new MutationObserver(() => { out[key] += 1; });
+    mo.observe(node, { childList: true, subtree: true, characterData: true }); return mo; };
+  const mos = [watch(ro, 'readout'), watch(status, 'status')];
+  const onFrame = (ev) => { if (ev.detail.why === 'pose') out.poses += 1; };
+  e.addEventListener('ikteach-rendered', onFrame);
+  const opts = (x, y) => ({ bubbles: true, cancelable: true, clientX: x, clientY: y, pointerId: 7,
+                            pointerType: 'mouse', button: 0, buttons: 1, isPrimary: true });
+  const n0 = +(e.dataset.solves || 0), s0 = +(e.dataset.sliderSyncs || 0), a0 = +(e.dataset.ack || 0);
+  host.dispatchEvent(new PointerEvent('pointerdown', opts(p.x, p.y)));
+  const t0 = performance.now();
+  for (let f = 0; f < 40; f++) {
+    await new Promise((r) => requestAnimationFrame(r));
+    out.frames += 1;
+    for (let k = 0; k < 3; k++) {
+      out.moves += 1;
+      host.dispatchEvent(new PointerEvent('pointermove', opts(p.x - 1.5 * out.moves, p.y - out.moves)));
+    }
+  }
+  await new Promise((r) => requestAnimationFrame(r));
+  out.frames += 1;
+  out.ms = performance.now() - t0;
+  const during = { readout: out.readout, status: out.status, sliders: +(e.dataset.sliderSyncs || 0) - s0 };
+  host.dispatchEvent(new PointerEvent('pointerup', opts(p.x, p.y)));
+  await new Promise((r) => setTimeout(r, 0));
+  mos.forEach((mo) => mo.disconnect());
+  e.removeEventListener('ikteach-rendered', onFrame);
+  out.during = during;
+  out.solves = +(e.dataset.solves || 0) - n0;
+  out.acks = +(e.dataset.ack || 0) - a0;
+  out.iterations = e.__ikteach.st.result.iterations;
+  out.cur = e.__ikteach.st.cur.slice();
+  return out;
+}"""
