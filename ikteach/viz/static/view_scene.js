@@ -3,7 +3,7 @@
 // reach_view.js feeds it joint points (the root's start, then every bone's end, length units).
 
 import {
-  AmbientLight, BufferGeometry, Color, CylinderGeometry, DirectionalLight, Group,
+  AmbientLight, BufferGeometry, Color, Float32BufferAttribute, CylinderGeometry, DirectionalLight, Group,
   InstancedMesh, Line, LineBasicMaterial, Matrix4, Mesh, MeshBasicMaterial, MeshLambertMaterial,
   PerspectiveCamera, Plane, Quaternion, Raycaster, Scene, SphereGeometry,
   Vector2, Vector3, WebGLRenderer, ArrowHelper, GridHelper,
@@ -16,32 +16,59 @@ const UP = new Vector3(0, 1, 0);
 
 // Is WebGL drawn in software here (SwiftShader, llvmpipe: a machine or a headless browser without
 // a GPU)? There 4x multisampling (antialias) costs about half of every frame, so it is left off:
-// the edges are a little rougher, the pose follows the pointer. Asked once per page.
+// the edges are a little rougher, the pose follows the pointer. Read from the view's own first
+// context (a separate probe context cost a page one more context in the GPU process) and
+// remembered for the page's other views.
 let software = null;
-export function softwareGL() {
-  if (software !== null) return software;
+export function softwareGL(gl) {
+  if (software !== null || !gl) return software === true;
   software = false;
   try {
-    const gl = document.createElement("canvas").getContext("webgl2") || document.createElement("canvas").getContext("webgl");
-    if (gl) {
-      const ext = gl.getExtension("WEBGL_debug_renderer_info");
-      const name = String(gl.getParameter(ext ? ext.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
-      software = /swiftshader|llvmpipe|softpipe|software/i.test(name);
-      const lose = gl.getExtension("WEBGL_lose_context");
-      if (lose) lose.loseContext();
-    }
+    const ext = gl.getExtension("WEBGL_debug_renderer_info");
+    const name = String(gl.getParameter(ext ? ext.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+    software = /swiftshader|llvmpipe|softpipe|software/i.test(name);
   } catch (e) {
     software = false;
   }
   return software;
 }
 
+// The view's WebGL renderer: without multisampling first; a GPU that draws in hardware gets a
+// multisampled one instead (antialias is fixed when a context is made).
+function makeRenderer() {
+  const opts = { preserveDrawingBuffer: true };
+  if (software === false) return new WebGLRenderer({ ...opts, antialias: true });
+  const plain = new WebGLRenderer({ ...opts, antialias: false });
+  if (softwareGL(plain.getContext())) return plain;
+  plain.dispose();
+  plain.forceContextLoss();
+  return new WebGLRenderer({ ...opts, antialias: true });
+}
+
+// One material for every solid and one for every line, so that a frame needs two shader
+// programs: each costs a software WebGL tens of milliseconds to compile at a page's first frame,
+// all of it in the one GPU process the pages of a browser share. The solids are instanced meshes
+// with a colour per instance (a single ball is a one-instance mesh placed by its own position).
+function solid(geometry, color, count = 1) {
+  const mesh = new InstancedMesh(geometry, new MeshLambertMaterial({ color: 0xffffff }), count);
+  const c = new Color(color);
+  for (let i = 0; i < count; i++) mesh.setColorAt(i, c);
+  return mesh;
+}
+
+function line(points, color) {
+  const g = new BufferGeometry().setFromPoints(points);
+  const c = new Color(color);
+  g.setAttribute("color", new Float32BufferAttribute(points.flatMap(() => [c.r, c.g, c.b]), 3));
+  return new Line(g, new LineBasicMaterial({ vertexColors: true, toneMapped: false }));
+}
+
 export class SkeletonScene {
   constructor(model, host) {
     this.model = model;
     this.host = host;
+    this.renderer = makeRenderer();
     this.software = softwareGL();
-    this.renderer = new WebGLRenderer({ antialias: !this.software, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
     this.renderer.setClearColor(0xffffff, 1);
     this.canvas = this.renderer.domElement;
@@ -74,22 +101,21 @@ export class SkeletonScene {
     this.radius = 0.006 * s;
     const cyl = new CylinderGeometry(1, 1, 1, 8, 1, false);
     cyl.translate(0, 0.5, 0);
-    this.bones = new InstancedMesh(cyl, new MeshLambertMaterial({ color: 0xffffff }), segs.length);
+    this.bones = solid(cyl, BONE, segs.length);
     this.setChain(this.model.get("chain_bones"));
     this.scene.add(this.bones);
     const ball = new SphereGeometry(1, 16, 12);
     // the joints are a few pixels wide: 8 x 6 facets look as round as 16 x 12 and draw in half
     // the time in a software WebGL (where the joints were two thirds of a frame)
-    this.joints = new InstancedMesh(new SphereGeometry(1, 8, 6), new MeshLambertMaterial({ color: 0x555a63 }), segs.length + 1);
+    this.joints = solid(new SphereGeometry(1, 8, 6), 0x555a63, segs.length + 1);
     this.scene.add(this.joints);
-    this.target = new Mesh(ball, new MeshLambertMaterial({ color: 0xd62728 }));
+    this.target = solid(ball, 0xd62728);
     this.target.scale.setScalar(0.022 * s);
     this.hit = new Mesh(ball, new MeshBasicMaterial({ visible: false }));
     this.hit.scale.setScalar(0.05 * s);
-    this.end = new Mesh(ball, new MeshLambertMaterial({ color: 0x1f77b4 }));
+    this.end = solid(ball, 0x1f77b4);
     this.end.scale.setScalar(0.014 * s);
-    this.gap = new Line(new BufferGeometry().setFromPoints([new Vector3(), new Vector3()]),
-                        new LineBasicMaterial({ color: 0x999999 }));
+    this.gap = line([new Vector3(), new Vector3()], 0x999999);
     this.ellipsoid = new Mesh(new SphereGeometry(1, 24, 16),
                               new MeshBasicMaterial({ color: 0x2ca02c, wireframe: true, transparent: true, opacity: 0.45 }));
     this.arrows = new Group();
