@@ -141,6 +141,10 @@ export class SkeletonScene {
   resize(width) {
     const w = Math.max(120, Math.floor(width));
     const h = Math.floor(w * this.model.get("aspect"));
+    // the same size again (the ResizeObserver's first call): setting it would clear the canvas
+    // and cost a whole frame more at every page's start
+    if (this.shape && this.shape[0] === w && this.shape[1] === h) return;
+    this.shape = [w, h];
     this.renderer.setSize(w, h, true);
     this.rectStale = true;
     this.camera.aspect = w / h;
