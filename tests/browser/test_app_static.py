@@ -141,3 +141,43 @@ def test_the_page_says_what_went_wrong_without_a_state(static_app: Server, page:
     msg = page.locator("#panel [role=alert]").first
     msg.wait_for(state="visible", timeout=30_000)
     assert "could not be shown" in msg.inner_text() and "\n" not in msg.inner_text().strip()
+
+
+# Counts every WebGL context the page makes (before any of its scripts runs).
+COUNT_CONTEXTS = """
+(() => {
+  const made = window.__webglContexts = [];
+  const get = HTMLCanvasElement.prototype.getContext;
+  HTMLCanvasElement.prototype.getContext = function (kind, ...rest) {
+    const ctx = get.call(this, kind, ...rest);
+    if (ctx && /webgl/.test(String(kind)) && !made.includes(ctx)) made.push(ctx);
+    return ctx;
+  };
+})();
+"""
+
+
+def test_a_page_asks_the_gpu_for_one_context_two_programs_and_one_frame(static_app: Server, browser: Any) -> None:
+    """What one visitor's page costs the GPU process that every page of a browser shares (30 tabs
+    of a class in one browser wait on it in turn): a software WebGL gets one context (no separate
+    probe for software rendering), the scene two shader programs (every solid one instanced
+    material, every line one vertex-coloured material), and the page draws one frame until it is
+    touched (the ResizeObserver's first call with the same size drew a second). Counts, not times:
+    ``benchmarks/bench_class.py`` measures what they cost."""
+    ctx = browser.new_context(viewport={"width": 1280, "height": 900})
+    try:
+        ctx.add_init_script(COUNT_CONTEXTS)
+        pg = ctx.new_page()
+        pg.goto(static_app.url)
+        pg.wait_for_selector(READY, timeout=120_000)
+        V.wait_for_view(pg, 60)
+        pg.wait_for_timeout(1500)  # time for any frame still to come
+        got = pg.evaluate("""() => { const v = document.querySelector('.ikteach-view');
+            const s = v.__ikteach.view;
+            return { software: s.software, contexts: window.__webglContexts.length,
+                     programs: s.renderer.info.programs.length, frames: +v.dataset.frames }; }""")
+        assert got["contexts"] == (1 if got["software"] else 2), got
+        assert got["programs"] == 2, got
+        assert got["frames"] == 1, got
+    finally:
+        ctx.close()
