@@ -13,11 +13,16 @@ contexts that all load the page at once and measures:
   max, and how many got it within 10 s;
 * **input → pose** per visitor while every visitor drags the red ball for ``--drag-s`` seconds
   (mouse moves go round the visitors): in the page, the time from a ``pointermove`` to the next
-  frame the view draws (``data-frames`` of ``.ikteach-view`` changes) and to the next readout
-  change (the solve the page did); per visitor the median, then the median and p90 over visitors,
-  and poses per second;
+  frame the view draws (``data-frames`` of ``.ikteach-view`` changes: each frame of a drag is one
+  solve and one pose drawn), per visitor the median, then the median and p90 over visitors; poses
+  drawn per second; and the time to the next readout text change (the page rewrites that text at
+  most twice a second while a drag goes on, so it is the text's cadence, not the solve's);
 * **the server**: its processes (itself and any child: a kernel would be one) and their RSS, peak
   during the run and 5 s after every tab closed;
+* **the floor**, in the same run: the same visitors in the same browser(s) loading a page that
+  draws one WebGL triangle (one context, one shader program, one frame) and then marks itself
+  ready as the panel does: what the browser and the machine take before the panel's own work
+  (``--no-floor`` skips it);
 * **plain HTTP**: ``--fetches`` concurrent fetches of the page and its assets (threads,
   ``urllib``), how many were served with the right bytes, and the wall time.
 
@@ -48,16 +53,18 @@ ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--
 ASSETS = ["", "state.json", "static/widgets.js", "static/app.css", "static/ik.js", "static/reach_view.bundle.js",
           "static/reach_view.css"]
 
-# In the page: pointermove time → next view frame / next readout change.
+# In the page: pointermove time → next view frame / next readout text change; frames drawn.
 PROBE = """
 () => {
   const view = document.querySelector('.ikteach-view');
   const readout = document.querySelector('.ikteach-readout');
-  const s = window.__bench = { frame: [], readout: [], moves: 0, last: null, waitFrame: false, waitReadout: false };
+  const s = window.__bench = { frame: [], readout: [], frames: 0, moves: 0, last: null, waitFrame: false,
+                                waitReadout: false };
   document.addEventListener('pointermove', () => {
     s.moves += 1; s.last = performance.now(); s.waitFrame = true; s.waitReadout = true;
   }, true);
   new MutationObserver(() => {
+    s.frames += 1;
     if (s.waitFrame) { s.frame.push(performance.now() - s.last); s.waitFrame = false; }
   }).observe(view, { attributes: true, attributeFilter: ['data-frames'] });
   new MutationObserver(() => {
@@ -84,6 +91,52 @@ READY = """
                             attributeFilter: ['data-ready', 'data-frames'] });
 })();
 """
+
+
+# The floor: the least a page with a 3D view can ask of a browser — one WebGL context, one shader
+# program, one triangle drawn once — then it marks itself ready as the panel does. Loaded by the
+# same N contexts in the same browser(s) as the panel, it tells what the machine and the browser
+# take before the panel's own work (its scripts, widgets, solve and scene) counts.
+FLOOR_PAGE = b"""<!doctype html><html lang="en"><head><meta charset="utf-8"><title>floor</title></head>
+<body><canvas width="400" height="340"></canvas><script>
+const gl = document.querySelector("canvas").getContext("webgl");
+const sh = (type, src) => { const s = gl.createShader(type); gl.shaderSource(s, src); gl.compileShader(s); return s; };
+const prog = gl.createProgram();
+gl.attachShader(prog, sh(gl.VERTEX_SHADER, "attribute vec2 p; void main() { gl_Position = vec4(p, 0.0, 1.0); }"));
+gl.attachShader(prog, sh(gl.FRAGMENT_SHADER,
+                         "precision mediump float; void main() { gl_FragColor = vec4(0.9, 0.45, 0.05, 1.0); }"));
+gl.linkProgram(prog);
+gl.useProgram(prog);
+gl.bindBuffer(gl.ARRAY_BUFFER, gl.createBuffer());
+gl.bufferData(gl.ARRAY_BUFFER, new Float32Array([-0.5, -0.5, 0.5, -0.5, 0.0, 0.5]), gl.STATIC_DRAW);
+gl.enableVertexAttribArray(0);
+gl.vertexAttribPointer(0, 2, gl.FLOAT, false, 0, 0);
+requestAnimationFrame(() => {
+  gl.clearColor(1, 1, 1, 1); gl.clear(gl.COLOR_BUFFER_BIT); gl.drawArrays(gl.TRIANGLES, 0, 3);
+  document.body.insertAdjacentHTML("beforeend", '<div id="panel" data-ready="1"><div class="ikteach-view" '
+    + 'data-frames="1"></div><div class="ikteach-readout"><span class="ikteach-iterations">1</span></div></div>');
+});
+</script></body></html>"""
+
+
+def floor_server() -> tuple[Any, str]:
+    """A loopback server of :data:`FLOOR_PAGE` (a thread of this process): ``(server, url)``."""
+    from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+
+    class Floor(BaseHTTPRequestHandler):
+        def do_GET(self) -> None:  # noqa: N802 - http.server's name
+            self.send_response(200)
+            self.send_header("Content-Type", "text/html; charset=utf-8")
+            self.send_header("Content-Length", str(len(FLOOR_PAGE)))
+            self.end_headers()
+            self.wfile.write(FLOOR_PAGE)
+
+        def log_message(self, *args: Any) -> None:
+            pass
+
+    srv = ThreadingHTTPServer(("127.0.0.1", 0), Floor)
+    threading.Thread(target=srv.serve_forever, daemon=True).start()
+    return srv, f"http://127.0.0.1:{srv.server_address[1]}/"
 
 
 def free_port() -> int:
@@ -173,7 +226,7 @@ def ball(page: Any) -> tuple[float, float]:
     return float(p["x"]), float(p["y"])
 
 
-def visitors(url: str, n: int, drag_s: float, browsers: int = 1) -> dict[str, Any]:
+def visitors(url: str, n: int, drag_s: float, browsers: int = 1, drag: bool = True) -> dict[str, Any]:
     from playwright.sync_api import sync_playwright
 
     out: dict[str, Any] = {}
@@ -196,7 +249,7 @@ def visitors(url: str, n: int, drag_s: float, browsers: int = 1) -> dict[str, An
         got = [r for r in ready if r is not None]
         out["panel_s"] = got
         out["panel_missing"] = n - len(got)
-        live = [pg for pg, r in zip(pages, ready, strict=True) if r is not None]
+        live = [pg for pg, r in zip(pages, ready, strict=True) if r is not None] if drag else []
         start = []
         for pg in live:
             pg.evaluate(PROBE)
@@ -205,7 +258,7 @@ def visitors(url: str, n: int, drag_s: float, browsers: int = 1) -> dict[str, An
             pg.mouse.move(x, y)
             pg.mouse.down()
         t0, step = time.monotonic(), 0
-        while time.monotonic() - t0 < drag_s:
+        while live and time.monotonic() - t0 < drag_s:
             step += 1
             a = 2 * math.pi * step / 40
             for pg, (x, y) in zip(live, start, strict=True):  # round and round, 30 px about the start
@@ -215,7 +268,7 @@ def visitors(url: str, n: int, drag_s: float, browsers: int = 1) -> dict[str, An
         stats = [pg.evaluate("() => window.__bench") for pg in live]
         out["frame_ms"] = [statistics.median(s["frame"]) for s in stats if s["frame"]]
         out["readout_ms"] = [statistics.median(s["readout"]) for s in stats if s["readout"]]
-        out["poses_per_s"] = [len(s["readout"]) / drag_s for s in stats]
+        out["poses_per_s"] = [s["frames"] / drag_s for s in stats]  # a drag's frame: one solve, one pose drawn
         out["moves"] = sum(s["moves"] for s in stats)
         for c in contexts:
             c.close()
@@ -232,6 +285,8 @@ def main() -> None:
     ap.add_argument("--browsers", type=int, default=1,
                     help="Chromium processes the contexts are spread over (default 1; --browsers N: one each, "
                          "as a class of students has, each with its own GPU process)")
+    ap.add_argument("--no-floor", action="store_true",
+                    help="skip the floor: the same visitors loading a page that draws one WebGL triangle")
     ap.add_argument("--asf")
     ap.add_argument("--amc")
     ap.add_argument("--scale")
@@ -257,9 +312,18 @@ def main() -> None:
               f"within 10 s: {sum(t <= 10 for t in p)}")
         f, ro = r["frame_ms"], r["readout_ms"]
         print(f"dragging {a.drag_s:g} s each ({r['moves']} pointer moves): input -> next frame, per-visitor medians: "
-              f"median {statistics.median(f):.1f} ms, p90 {pct(f, 0.9):.1f} ms; input -> readout (the page's solve): "
-              f"median {statistics.median(ro) if ro else float('nan'):.1f} ms, p90 {pct(ro, 0.9):.1f} ms; poses per "
-              f"second per visitor: median {statistics.median(r['poses_per_s']):.1f}")
+              f"median {statistics.median(f):.1f} ms, p90 {pct(f, 0.9):.1f} ms; poses drawn per second per visitor: "
+              f"median {statistics.median(r['poses_per_s']):.1f}; input -> readout text (rewritten at most twice a "
+              f"second while dragging): median {statistics.median(ro) if ro else float('nan'):.1f} ms, p90 "
+              f"{pct(ro, 0.9):.1f} ms")
+        if not a.no_floor:
+            srv, floor_url = floor_server()
+            fl = visitors(floor_url, n, 0.0, max(1, min(a.browsers, n)), drag=False)["panel_s"]
+            srv.shutdown()
+            print(f"the floor (a page drawing one WebGL triangle: one context, one program, one frame) for the "
+                  f"same {n} visitors: time to its frame median {statistics.median(fl):.2f} s, p90 "
+                  f"{pct(fl, 0.9):.2f} s, max {max(fl):.2f} s; within 10 s: {sum(t <= 10 for t in fl)}; "
+                  f"the panel's median / floor's: {statistics.median(p) / statistics.median(fl):.1f}x")
     finally:
         sampler.stop.set()
         sampler.join()
