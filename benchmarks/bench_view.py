@@ -1,7 +1,7 @@
 """Benchmark: input → the new skeleton pose on screen, in Chromium — the page's solver, the kernel,
 and an instantly redrawn page (the floor), in one run.
 
-    python benchmarks/bench_view.py [--presses 30] [--seconds 3] [--json FILE] [--site DIR]
+    python benchmarks/bench_view.py [--presses 30] [--seconds 3] [--lab] [--json FILE] [--data DIR]
 
 Three pages, each measured the same way:
 
@@ -12,7 +12,10 @@ Three pages, each measured the same way:
 * **kernel**: the same panel in Voilà with the page's solver switched off (``page_solve`` set: the
   fallback of a rule only Python has), so the kernel solves each move and sends the pose;
 * **page + kernel** (Voilà, the default panel): the page solves, the kernel repeats each solve;
-  reported: the page's input → pose, and the time until the kernel's answer arrived.
+  reported: the page's input → pose, and the time until the kernel's answer arrived;
+* **lab** (``--lab``: the same notebook in JupyterLab, its one cell run in the page, page + kernel
+  as above): what the issue's JupyterLab target names; the lab's own DOM, websocket and status
+  bar share the page's frames.
 
 Measured, with the target ball and its line hidden (so that the pixels are the skeleton's pose,
 not the ball):
@@ -206,10 +209,57 @@ def write_static(folder: Path) -> None:
     write_page(panel, folder / "page", "bench_view: the page solves")
 
 
+def start_lab(folder: Path, port: int, env: dict[str, str]) -> tuple[subprocess.Popen[bytes], str]:
+    """JupyterLab on ``folder`` (its settings, workspaces and runtime files in ``folder/.lab``:
+    no news, no update check), and the token of its URLs."""
+    import secrets
+
+    base = folder / ".lab"
+    note = base / "settings" / "@jupyterlab" / "apputils-extension" / "notification.jupyterlab-settings"
+    note.parent.mkdir(parents=True)
+    note.write_text(json.dumps({"fetchNews": "false", "checkForUpdates": False}))
+    for d in ("workspaces", "config", "runtime", "ipython"):
+        (base / d).mkdir()
+    env = {**env, "JUPYTERLAB_SETTINGS_DIR": str(base / "settings"),
+           "JUPYTERLAB_WORKSPACES_DIR": str(base / "workspaces"), "JUPYTER_CONFIG_DIR": str(base / "config"),
+           "JUPYTER_RUNTIME_DIR": str(base / "runtime"), "IPYTHONDIR": str(base / "ipython")}
+    token = secrets.token_hex(16)
+    cmd = [sys.executable, "-m", "jupyterlab", "--no-browser", f"--port={port}", "--ip=127.0.0.1",
+           f"--ServerApp.token={token}", f"--ServerApp.root_dir={folder}", "--allow-root", "--ServerApp.port_retries=0"]
+    proc = subprocess.Popen(cmd, env=env, cwd=folder, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            start_new_session=True)
+    for _ in range(240):
+        try:
+            urllib.request.urlopen(f"http://127.0.0.1:{port}/api/status?token={token}", timeout=2)
+            return proc, token
+        except OSError:
+            time.sleep(0.5)
+    raise SystemExit("jupyterlab did not start")
+
+
+def run_in_lab(page: Any) -> None:
+    """A notebook open in JupyterLab: wait for its kernel, run its cells (Run → Run All Cells)."""
+    import re
+
+    page.locator(".jp-NotebookPanel").first.wait_for(state="visible", timeout=180_000)
+    idle, accept = page.get_by_text("Python 3 (ipykernel) | Idle"), page.locator(".jp-Dialog .jp-mod-accept")
+    deadline = time.monotonic() + 180
+    while not idle.first.is_visible():
+        if accept.count() and accept.first.is_visible():  # "Select Kernel"
+            accept.first.click()
+        if time.monotonic() > deadline:
+            raise SystemExit("the lab's kernel did not become idle")
+        time.sleep(0.25)
+    page.locator(".lm-MenuBar-itemLabel").filter(has_text=re.compile(r"^Run$")).first.click()
+    page.locator(".lm-Menu-itemLabel").filter(has_text=re.compile(r"^Run All Cells$")).first.click()
+
+
 def open_page(browser: Any, url: str) -> tuple[Any, Any]:
     ctx = browser.new_context(viewport={"width": 1280, "height": 1000})
     page = ctx.new_page()
     page.goto(url, wait_until="commit", timeout=180_000)
+    if "/lab/tree/" in url:
+        run_in_lab(page)
     page.locator(".ikteach-view canvas").first.wait_for(state="visible", timeout=180_000)
     page.wait_for_timeout(2500)
     page.evaluate(PROBE)
@@ -275,6 +325,10 @@ def confirm_latency(browser: Any, url: str, moves: int = 20) -> list[float]:
     return out
 
 
+def summary(ms: list[float]) -> dict[str, Any]:
+    return {"n": len(ms), "median": statistics.median(ms) if ms else None, "p90": percentile(ms, 0.9) if ms else None}
+
+
 def report(name: str, r: dict[str, Any], floor: dict[str, Any] | None) -> None:
     med, p90 = r["median_ms"] or float("nan"), r["p90_ms"] or float("nan")
     extra = f", {r['answers_per_s']:5.1f} kernel answers/s" if name != "floor" else ""
@@ -289,6 +343,7 @@ def main() -> int:
     ap.add_argument("--seconds", type=float, default=3.0)
     ap.add_argument("--data", type=Path, default=DEFAULT_DATA)
     ap.add_argument("--json", type=Path, default=None, help="also write the figures here")
+    ap.add_argument("--lab", action="store_true", help="also page + kernel in JupyterLab")
     a = ap.parse_args()
     from playwright.sync_api import sync_playwright
 
@@ -308,8 +363,9 @@ def main() -> int:
         write_notebooks(root)
         browser = pw.chromium.launch(executable_path=os.environ.get("IKTEACH_CHROMIUM", "/usr/bin/chromium"),
                                      headless=True, args=ARGS)
-        port = 19000 + os.getpid() % 500
-        voila = start_voila(root, port, env)
+        port = 19000 + 2 * (os.getpid() % 500)
+        voila: subprocess.Popen[bytes] | None = start_voila(root, port, env)
+        lab: subprocess.Popen[bytes] | None = None
         try:
             with serve(root / "site") as url:
                 results["floor"] = measure(browser, url + "floor/", a.presses, a.seconds)
@@ -319,18 +375,28 @@ def main() -> int:
             results["page+kernel"] = measure(browser, f"http://127.0.0.1:{port}/voila/render/both.ipynb",
                                              a.presses, a.seconds)
             conf = confirm_latency(browser, f"http://127.0.0.1:{port}/voila/render/both.ipynb")
-            results["kernel_answer_ms"] = {"n": len(conf), "median": statistics.median(conf) if conf else None,
-                                           "p90": percentile(conf, 0.9) if conf else None}
-        finally:
+            results["kernel_answer_ms"] = summary(conf)
             stop(voila)
+            voila = None
+            if a.lab:
+                lab, token = start_lab(root, port + 1, env)
+                u = f"http://127.0.0.1:{port + 1}/lab/tree/both.ipynb?token={token}&reset"
+                results["lab"] = measure(browser, u, a.presses, a.seconds)
+                results["lab_answer_ms"] = summary(confirm_latency(browser, u))
+        finally:
+            for proc in (voila, lab):
+                if proc is not None:
+                    stop(proc)
             browser.close()
     print(f"\n== {label}; load average {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
-    for name in ("floor", "page", "kernel", "page+kernel"):
-        report(name, results[name], None if name == "floor" else results["floor"])
-    c = results["kernel_answer_ms"]
-    if c["n"]:
-        print(f"  page+kernel: the kernel's answer to a page solve arrived after median {c['median']:.1f} ms, "
-              f"p90 {c['p90']:.1f} ms (n={c['n']}, one move at a time)")
+    for name in ("floor", "page", "kernel", "page+kernel", "lab"):
+        if name in results:
+            report(name, results[name], None if name == "floor" else results["floor"])
+    for name, key in (("page+kernel", "kernel_answer_ms"), ("lab", "lab_answer_ms")):
+        c = results.get(key)
+        if c and c["n"]:
+            print(f"  {name}: the kernel's answer to a page solve arrived after median {c['median']:.1f} ms, "
+                  f"p90 {c['p90']:.1f} ms (n={c['n']}, one move at a time)")
     if a.json:
         a.json.write_text(json.dumps(results, indent=1))
     return 0
