@@ -87,7 +87,8 @@ export class PageSolver {
   }
 }
 
-// The kernel link: at most one request in flight, the newest one pending (`ack` answers it).
+// The kernel link: at most one request in flight, the newest one pending (`ack` answers it), and
+// while `gap` (ms) is set, requests at least that far apart (a drag: see DRAG_ASK_MS).
 class KernelLink {
   constructor(model, onAnswer, onStatus) {
     this.model = model;
@@ -95,6 +96,9 @@ class KernelLink {
     this.inflight = null;
     this.next = null;
     this.timer = null;
+    this.gap = 0;
+    this.lastSent = -Infinity;
+    this.gapTimer = 0;
     this.onAnswer = onAnswer;
     this.onStatus = onStatus;
   }
@@ -108,8 +112,22 @@ class KernelLink {
     queueMicrotask(() => this.pump());
   }
 
+  // `ms` apart at least from now on (0: as soon as the last one is answered); the pending request
+  // goes out when it may
+  setGap(ms) {
+    this.gap = ms;
+    clearTimeout(this.gapTimer);
+    this.gapTimer = 0;
+    this.pump();
+  }
+
   pump() {
     if (this.inflight || this.next === null) return;
+    const wait = this.gap - (performance.now() - this.lastSent);
+    if (wait > 0) {
+      if (!this.gapTimer) this.gapTimer = setTimeout(() => { this.gapTimer = 0; this.pump(); }, wait);
+      return;
+    }
     const { msg, mine } = this.next;
     this.next = null;
     if (msg.type === "target") {
@@ -119,6 +137,7 @@ class KernelLink {
     }
     this.seq += 1;
     this.inflight = { seq: this.seq, mine, sent: performance.now() };
+    this.lastSent = this.inflight.sent;
     this.model.send({ ...msg, seq: this.seq });
     clearTimeout(this.timer);
     // a reply lost (kernel gone, restarted): do not wait forever
@@ -160,6 +179,11 @@ function makeDom(el) {
 // often (ms), and once more on release: the pose follows every frame; text changing 60 times a
 // second cannot be read, and the live regions (aria-live) would flood a screen reader.
 const DRAG_TEXT_MS = 500;
+// While a drag goes on, the kernel is asked to repeat the page's newest solve at most this often
+// (ms), and once more for the release's pose. Every message to a kernel comes back as two status
+// messages, and JupyterLab shows each one (the tab's icon, the status bar): at one a frame they
+// cost the page a third of its frames on two cores. A single move is asked at once.
+const DRAG_ASK_MS = 250;
 const RANK = { target: 0, solve: 1, iterate: 2, param: 3 };  // the strongest request of a frame wins
 
 // `el.dataset[key] = value`, only when it changes (a write restyles the view).
@@ -300,10 +324,11 @@ class ReachView {
   }
 
   // the x, y, z sliders show the target (only those that changed); while a drag goes on they
-  // follow with the text (every DRAG_TEXT_MS: `force`) and at the release, not in every frame:
-  // setting a slider makes its view snap the value onto its grid and send it to the kernel, which
-  // answers with two status messages (with a kernel, up to nine messages a frame and the CPU the
-  // page's frames need; the kernel only keeps the sliders: it solves the page's requests)
+  // follow with the text (every DRAG_TEXT_MS: `force`; with a kernel only at the release, see
+  // flushResult), not in every frame: setting a slider makes its view snap the value onto its grid
+  // and send it to the kernel, which answers with two status messages (up to nine messages a
+  // frame, and the CPU the page's frames need; the kernel only keeps the sliders: it solves the
+  // page's requests)
   syncSliders(force = false) {
     if (this.dragging && !force) return;
     let changed = false;
@@ -390,8 +415,11 @@ class ReachView {
     this.setWidget("readout", "value", readoutHtml(parts, note));
     setData(this.root, "readout", readoutText(parts, note));
     this.setWidget("curve", "value", errorCurveSvg(r.errors, this.good.tol, this.unit()));
-    this.setIterations(Math.max(r.errors.length - 1, 0));
     this.writeStatus();
+    // with a kernel, the widgets it keeps (the sliders, the play widget and the iteration slider:
+    // each set is a message to it) follow a drag at its release only (endDrag)
+    if (this.dragging && this.live) return;
+    this.setIterations(Math.max(r.errors.length - 1, 0));
     this.syncSliders(true);
   }
 
@@ -603,6 +631,7 @@ class ReachView {
     this.scene.controls.enabled = false;
     try { this.host.setPointerCapture(ev.pointerId); } catch (e) { /* a pointer no longer active */ }
     this.root.dataset.dragging = "1";
+    this.link.setGap(DRAG_ASK_MS);
     ev.preventDefault();
   }
 
@@ -617,8 +646,10 @@ class ReachView {
     this.dragging = null;
     this.scene.controls.enabled = true;
     this.root.dataset.dragging = "";
+    this.link.setGap(0);  // (the release's solve, in the next frame, is asked at once)
     const q = this.text;
     if (q.timer) { clearTimeout(q.timer); q.timer = 0; this.flushResult(); }  // the last solve's text now
+    if (this.st.result) this.setIterations(Math.max(this.st.result.errors.length - 1, 0));
     this.syncSliders();
     try { this.host.releasePointerCapture(ev.pointerId); } catch (e) { /* already released */ }
   }
@@ -687,6 +718,7 @@ class ReachView {
   dispose() {
     if (this.raf) cancelAnimationFrame(this.raf);
     clearTimeout(this.text.timer);
+    clearTimeout(this.link.gapTimer);
     if (this.ro) this.ro.disconnect();
     window.removeEventListener("scroll", this.onScroll, { capture: true });
     this.unwatch();
