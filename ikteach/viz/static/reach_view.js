@@ -180,7 +180,8 @@ function makeDom(el) {
 // second cannot be read, and the live regions (aria-live) would flood a screen reader.
 const DRAG_TEXT_MS = 500;
 // While a drag goes on, the kernel is asked to repeat the page's newest solve at most this often
-// (ms), and once more for the release's pose. Every message to a kernel comes back as two status
+// (ms), and once more for the release's pose (when the kernel solves each move itself, a rule the
+// page has not got, it is asked as fast as it answers: its answers are the poses drawn). Every message to a kernel comes back as two status
 // messages, and JupyterLab shows each one (the tab's icon, the status bar): at one a frame they
 // cost the page a third of its frames on two cores. A single move is asked at once.
 const DRAG_ASK_MS = 250;
@@ -631,7 +632,7 @@ class ReachView {
     this.scene.controls.enabled = false;
     try { this.host.setPointerCapture(ev.pointerId); } catch (e) { /* a pointer no longer active */ }
     this.root.dataset.dragging = "1";
-    this.link.setGap(DRAG_ASK_MS);
+    if (this.solver) this.link.setGap(DRAG_ASK_MS);  // (the kernel solving each move: as fast as it answers)
     ev.preventDefault();
   }
 
