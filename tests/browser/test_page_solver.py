@@ -285,6 +285,27 @@ def test_a_python_rule_or_a_broken_model_says_so(pages: Any, page: Any) -> None:
     assert V.pixels(page) != px, "the view froze"
 
 
+GAP_WHILE_DRAGGING = """(e) => {
+  // the kernel link's spacing of requests (ms) while the red ball is held, and after the release
+  const host = e.querySelector('.ikteach-view-canvas'), p = e.__ikteach.targetScreen();
+  const opts = { bubbles: true, cancelable: true, clientX: p.x, clientY: p.y, pointerId: 9,
+                 pointerType: 'mouse', button: 0, buttons: 1, isPrimary: true };
+  host.dispatchEvent(new PointerEvent('pointerdown', opts));
+  const held = e.__ikteach.link.gap, dragging = e.dataset.dragging === '1';
+  host.dispatchEvent(new PointerEvent('pointerup', opts));
+  return [dragging, held, e.__ikteach.link.gap];
+}"""
+
+
+def test_a_drag_spaces_the_kernels_requests_only_when_the_page_solves(pages: Any, page: Any) -> None:
+    """Holding the ball spaces the requests to a kernel (the page's solves: the kernel confirms
+    them); the release, or a rule only the kernel has (its answers are the poses), does not."""
+    url, _panel = pages
+    dragging, held, released = open_page(page, url + "course/").evaluate(GAP_WHILE_DRAGGING)
+    assert dragging and held > 0 and released == 0, (dragging, held, released)
+    assert open_page(page, url + "rule/").evaluate(GAP_WHILE_DRAGGING) == [True, 0, 0]
+
+
 def test_the_panel_passes_the_accessibility_audit(pages: Any, page: Any) -> None:
     url, _panel = pages
     open_page(page, url + "course/")
