@@ -6,6 +6,7 @@ the same callbacks the browser would. Pixels come from the Agg canvas of the ske
 
 from __future__ import annotations
 
+import importlib.util
 import os
 
 os.environ["MPLBACKEND"] = "Agg"
@@ -228,7 +229,10 @@ def test_course_files(data):
 
 
 def test_live_path_uses_ipympl_canvases():
-    pytest.importorskip("ipympl", reason="ipympl is the [lab] extra's live backend")
+    # find, not import: importing ipympl makes it matplotlib's backend in this process, and every
+    # later panel of the same pytest worker would then default to the matplotlib view
+    if importlib.util.find_spec("ipympl") is None:
+        pytest.skip("ipympl is the [lab] extra's live backend")
     code = (
         "import matplotlib; matplotlib.use('module://ipympl.backend_nbagg')\n"
         "import ikteach, numpy as np\n"

@@ -73,7 +73,7 @@ def panel_in_process() -> Any:
         cs = ikteach.course_setup()
         R = cs.chain.reach
         panel = ikteach.ReachPanel(cs.sk, cs.pose, start=cs.start, end=cs.end, target=cs.target, method="lm",
-                                   lam=0.1 * R, tol=1e-4 * R, max_iter=200)
+                                   lam=0.1 * R, tol=1e-4 * R, max_iter=200, view="browser")
         panel.solve()
         return panel
 
