@@ -26,7 +26,6 @@ from .errors import (
     ParameterError,
     PoseError,
     TargetError,
-    UnknownMethodError,
 )
 from .ik.batch import BatchResult, solve_batch
 from .ik.linesearch import Armijo
@@ -147,7 +146,6 @@ __all__ = [
     "Stop",
     "TargetError",
     "TrackResult",
-    "UnknownMethodError",
     "animate_motion",
     "animate_solve",
     "benchmark",
