@@ -121,6 +121,14 @@ class KernelLink {
     this.pump();
   }
 
+  // the view is gone: no timer of the link may fire after it
+  dispose() {
+    clearTimeout(this.timer);
+    clearTimeout(this.gapTimer);
+    this.timer = null;
+    this.gapTimer = 0;
+  }
+
   pump() {
     if (this.inflight || this.next === null) return;
     const wait = this.gap - (performance.now() - this.lastSent);
@@ -181,9 +189,10 @@ function makeDom(el) {
 const DRAG_TEXT_MS = 500;
 // While a drag goes on, the kernel is asked to repeat the page's newest solve at most this often
 // (ms), and once more for the release's pose (when the kernel solves each move itself, a rule the
-// page has not got, it is asked as fast as it answers: its answers are the poses drawn). Every message to a kernel comes back as two status
-// messages, and JupyterLab shows each one (the tab's icon, the status bar): at one a frame they
-// cost the page a third of its frames on two cores. A single move is asked at once.
+// page has not got, it is asked as fast as it answers: its answers are the poses drawn). Every
+// message to a kernel comes back as two status messages, and JupyterLab shows each one (the tab's
+// icon, the status bar): at one a frame they cost the page a third of its frames on two cores.
+// A single move is asked at once.
 const DRAG_ASK_MS = 250;
 const RANK = { target: 0, solve: 1, iterate: 2, param: 3 };  // the strongest request of a frame wins
 
@@ -719,7 +728,7 @@ class ReachView {
   dispose() {
     if (this.raf) cancelAnimationFrame(this.raf);
     clearTimeout(this.text.timer);
-    clearTimeout(this.link.gapTimer);
+    this.link.dispose();
     if (this.ro) this.ro.disconnect();
     window.removeEventListener("scroll", this.onScroll, { capture: true });
     this.unwatch();
