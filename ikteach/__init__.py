@@ -26,6 +26,7 @@ from .errors import (
     ParameterError,
     PoseError,
     TargetError,
+    UnknownMethodError,
 )
 from .ik.batch import BatchResult, solve_batch
 from .ik.linesearch import Armijo
@@ -146,6 +147,7 @@ __all__ = [
     "Stop",
     "TargetError",
     "TrackResult",
+    "UnknownMethodError",
     "animate_motion",
     "animate_solve",
     "benchmark",

@@ -35,6 +35,20 @@ class ParameterError(InputError):
     method, ...)."""
 
 
+class UnknownMethodError(ParameterError, KeyError):
+    """A method name that is not registered (``REGISTRY[name]``, ``SOLVERS[name]``, ``method=``).
+
+    A ``KeyError`` too, so that ``name in ikteach.REGISTRY`` and ``REGISTRY.get(name)`` answer
+    ``False`` and ``None`` as a mapping's do; the message says which names there are."""
+
+    def __init__(self, message: str) -> None:
+        self.message = message
+        super().__init__(message)
+
+    def __str__(self) -> str:  # (a KeyError would print the message in quotes)
+        return self.message
+
+
 class _FileLocated(Exception):
     """An error or warning about a place in a file: ``path:line: problem``."""
 

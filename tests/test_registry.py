@@ -40,6 +40,24 @@ def test_methods_and_solvers_are_views_of_the_registry() -> None:
             assert p.unit in ("length", "length²", "length/radian", "radians", "none") and p.meaning
 
 
+def test_the_views_answer_like_a_mapping_and_a_sequence_with_clear_messages() -> None:
+    """``name in REGISTRY`` and ``.get`` work for any name (the unknown-name error is a KeyError
+    too); indexing names a wrong name, a method without a rule, or a name where a position goes."""
+    assert "nope" not in ik.REGISTRY and ik.REGISTRY.get("nope") is None
+    assert "nope" not in ik.SOLVERS and ik.SOLVERS.get("ccd") is None and ik.SOLVERS.get("dls") is not None
+    with pytest.raises(ik.UnknownMethodError, match="unknown method 'dsl'; did you mean `dls`") as err:
+        ik.REGISTRY["dsl"]
+    assert isinstance(err.value, ik.ParameterError) and isinstance(err.value, KeyError)
+    assert str(err.value).startswith("unknown method"), str(err.value)  # not in a KeyError's quotes
+    with pytest.raises(ik.UnknownMethodError, match="unknown method 'nope'; choose one of transpose"):
+        ik.SOLVERS["nope"]
+    with pytest.raises(KeyError, match="'ccd' has no Δθ rule.*REGISTRY\\['ccd'\\] is the method"):
+        ik.SOLVERS["ccd"]
+    with pytest.raises(TypeError, match=r"sequence of method names.*REGISTRY\['lm'\].*SOLVERS\['lm'\]"):
+        ik.METHODS["lm"]  # type: ignore[call-overload]
+    assert ik.METHODS[0] == next(iter(ik.REGISTRY)) and list(ik.METHODS[:2]) == list(ik.REGISTRY)[:2]
+
+
 def test_one_default_method_everywhere() -> None:
     from ikteach.viz.reach_state import ReachState
     from ikteach.viz.widgets import ReachPanel

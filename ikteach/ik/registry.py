@@ -27,7 +27,7 @@ from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import cast, overload
 
-from ..errors import ParameterError
+from ..errors import ParameterError, UnknownMethodError
 from . import rules as R
 from .ccd import CCDStep
 from .fabrik import FABRIKStep
@@ -108,7 +108,7 @@ class _Registry(Mapping[str, Method]):
         try:
             return self._methods[name]
         except KeyError:
-            raise ParameterError(unknown_method(name, self._methods)) from None
+            raise UnknownMethodError(unknown_method(name, self._methods)) from None
 
     def __iter__(self) -> Iterator[str]:
         return iter(self._methods)
@@ -159,8 +159,11 @@ class _Solvers(Mapping[str, Rule]):
 
     def __getitem__(self, name: str) -> Rule:
         m = REGISTRY._methods.get(name)
-        if m is None or m.rule is None:
-            raise KeyError(name)
+        if m is None:
+            raise UnknownMethodError(unknown_method(name, self))
+        if m.rule is None:
+            raise UnknownMethodError(f"method {name!r} has no Δθ rule (it steps the pose itself); "
+                                     f"the rules are {', '.join(self)}; ikteach.REGISTRY[{name!r}] is the method")
         return m.rule
 
     def __iter__(self) -> Iterator[str]:
@@ -180,7 +183,10 @@ class _Names(Sequence[str]):
     def __getitem__(self, i: int) -> str: ...
     @overload
     def __getitem__(self, i: slice) -> Sequence[str]: ...
-    def __getitem__(self, i: int | slice) -> str | Sequence[str]:
+    def __getitem__(self, i: int | slice | str) -> str | Sequence[str]:
+        if isinstance(i, str):  # METHODS["lm"]: a name where a position goes
+            raise TypeError(f"ikteach.METHODS is the sequence of method names ({', '.join(self)}), indexed by "
+                            f"position; a method by name: ikteach.REGISTRY[{i!r}], its rule: ikteach.SOLVERS[{i!r}]")
         return tuple(REGISTRY._methods)[i]
 
     def __len__(self) -> int:
