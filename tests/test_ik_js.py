@@ -173,7 +173,9 @@ def test_bad_input_is_refused_by_both(node: str, all_cases: list[Case]) -> None:
     for _, _, _, py, js in _run(node, all_cases[:1], batch):
         assert "fail" in py and "fail" in js, (py, js)
         assert "\n" not in str(js["fail"])
-        kind = {"TargetError": "target", "ParameterError": "parameter"}[str(py["kind"])]
+        # (an unknown method is an UnknownMethodError, a ParameterError)
+        kind = {"TargetError": "target", "ParameterError": "parameter",
+                "UnknownMethodError": "parameter"}[str(py["kind"])]
         assert js["kind"] == kind, (py, js)
 
 
