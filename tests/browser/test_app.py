@@ -137,6 +137,7 @@ def test_app_page_and_interaction(classroom: Server, page: Any, shoot: Any) -> N
     xs = float(page.locator(C.TARGET_READOUT.format(axis="x")).first.inner_text().replace("\u2212", "-"))
     assert abs(xs - panel.x.value) > 0.5 * panel.x.step, "the x slider did not follow the ball"
     V.check_kernel_agrees(page)  # Voilà: the page solved each move, the kernel repeated them and agrees
+    V.check_request_goes_first(page, frames)  # (the view's arrow key: the kernel's request first)
 
     # a fast drag (3 moves a frame for 40 frames): the page solves every frame; to the kernel go its
     # coalesced solve requests (one in flight) and the sliders, play widget and iteration slider

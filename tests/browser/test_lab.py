@@ -62,6 +62,7 @@ def wait_until_run(page: Any, timeout: float) -> None:
 def test_lab_slider_moves_the_skeleton(lab: Server, page: Any, shoot: Any) -> None:
     nb = interactive_notebook()
     panel = C.notebook_panel(nb)
+    frames = V.Frames(page)  # (before the notebook opens its kernel's websocket)
     open_notebook(page, lab, nb.name)
     run_all(page)
     wait_for_panel(page, RUN_TIMEOUT_S)
@@ -69,7 +70,6 @@ def test_lab_slider_moves_the_skeleton(lab: Server, page: Any, shoot: Any) -> No
     errors = page.locator(".jp-OutputArea-output[data-mime-type='application/vnd.jupyter.error']")
     assert errors.count() == 0, f"cells failed: {errors.first.inner_text()[:2000]}"
     check_same_state(page, panel)
-    frames = V.Frames(page)
     after = check_target_slider(page, panel, "x")
     page.locator(C.PANEL).first.scroll_into_view_if_needed()
     shoot(page, "lab-interactive", full_page=False)
@@ -93,6 +93,7 @@ def test_lab_slider_moves_the_skeleton(lab: Server, page: Any, shoot: Any) -> No
     assert len({before, *seen}) >= 5, f"the view changed in only {len(set(seen))} of 5 moves of the drag"
     assert page.locator(V.VIEW).first.get_attribute("data-solver") == "page"
     V.check_kernel_agrees(page)  # the page solved each move; the kernel repeated them and agrees
+    V.check_request_goes_first(page, frames)  # (the view's arrow key: the kernel's request first)
 
     # orbit: the view turns without a message to the kernel
     V.check_orbit_stays_in_browser(page, frames, settle_ms=800)

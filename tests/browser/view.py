@@ -73,22 +73,78 @@ class Frames:
     """Counts the websocket frames the page sends (to the kernel)."""
 
     def __init__(self, page: Any) -> None:
-        self.sent: list[Any] = []
-        page.on("websocket", lambda ws: ws.on("framesent", self.sent.append))
+        """(Made before the page opens its websockets: one opened before is not seen.)"""
+        self.sent: list[tuple[str, Any]] = []
+        page.on("websocket", lambda ws: ws.on("framesent", lambda f: self.sent.append((ws.url, f))))
 
-    def count(self) -> int:
-        return len(self.sent)
+    def count(self, kernel_only: bool = False) -> int:
+        """Frames sent on every websocket, or (``kernel_only``) on a kernel's (``…/channels``)."""
+        return sum(1 for url, _ in self.sent if not kernel_only or is_kernel(url))
+
+    def messages(self, since: int = 0) -> list[str]:
+        """The kernel messages sent from frame ``since`` on, each as ``"custom solve"``, ``"update
+        value"`` (a widget's state: its keys), … (comm messages; other frames: their ``msg_type``)."""
+        return [describe(kernel_message(f)) for url, f in self.sent[since:] if is_kernel(url)]
+
+
+def is_kernel(url: str) -> bool:
+    """A kernel's websocket (``/api/kernels/<id>/channels``), not JupyterLab's others (events, …)."""
+    return "/api/kernels/" in url and "/channels" in url
+
+
+def kernel_message(payload: str | bytes) -> dict[str, Any]:
+    """A websocket frame to a kernel as the message it carries: the JSON protocol (a text frame) or
+    Jupyter's binary ``v1.kernel.websocket.jupyter.org`` (8-byte count n, n offsets, then channel,
+    header, parent header, metadata, content)."""
+    import json
+    import struct
+
+    if isinstance(payload, str):
+        return dict(json.loads(payload))
+    n = struct.unpack_from("<Q", payload, 0)[0]
+    offs = [struct.unpack_from("<Q", payload, 8 + 8 * i)[0] for i in range(n)] + [len(payload)]
+    part = [payload[offs[i]:offs[i + 1]] for i in range(n)]
+    return {"channel": part[0].decode(), "header": json.loads(part[1]), "content": json.loads(part[4])}
+
+
+def describe(msg: dict[str, Any]) -> str:
+    kind = str(msg.get("header", {}).get("msg_type", "?"))
+    data = msg.get("content", {}).get("data", {}) if kind == "comm_msg" else {}
+    if data.get("method") == "custom":
+        return f"custom {data.get('content', {}).get('type')}"
+    if data.get("method") == "update":
+        return "update " + ",".join(sorted(data.get("state", {})))
+    return kind
+
+
+def check_request_goes_first(page: Any, frames: Frames) -> list[str]:
+    """An arrow key on the view (a single move, which the page solves): the first message the page
+    sends the kernel for it is the solve request, ahead of the target sliders it saves (the kernel
+    handles its messages in order: behind the sliders, the confirmation would wait for each)."""
+    view = page.locator(VIEW).first
+    host = page.locator(VIEW + " .ikteach-view-canvas").first
+    page.wait_for_timeout(1000)  # (nothing left of what came before)
+    ack, n0 = int(view.get_attribute("data-ack") or 0), len(frames.sent)
+    host.focus()
+    host.press("ArrowUp")
+    wait(lambda: int(view.get_attribute("data-ack") or 0) > ack, 10, "the kernel's answer to the move")
+    page.wait_for_timeout(300)
+    sent = frames.messages(n0)
+    assert sent and sent[0] == "custom solve", f"the page's messages to the kernel for one move: {sent}"
+    assert any(m.startswith("update") and "value" in m for m in sent[1:]), f"no slider followed: {sent}"
+    return sent
 
 
 def check_orbit_stays_in_browser(page: Any, frames: Frames, settle_ms: int) -> None:
     """Orbit the view (after ``settle_ms`` for pending replies): the pixels change and the page
     sends no websocket frame to the kernel."""
     page.wait_for_timeout(settle_ms)
-    n0, px = frames.count(), pixels(page)
+    n0, px = frames.count(kernel_only=True), pixels(page)
     orbit(page, 150)
     page.wait_for_timeout(300)
     assert pixels(page) != px, "the orbit did not change the view"
-    assert frames.count() == n0, f"the orbit sent {frames.count() - n0} websocket frame(s) to the kernel"
+    n = frames.count(kernel_only=True) - n0
+    assert n == 0, f"the orbit sent {n} websocket frame(s) to the kernel: {frames.messages(len(frames.sent) - n)}"
 
 
 def cut_or_hidden(page: Any, root: str) -> list[str]:

@@ -105,11 +105,15 @@ class KernelLink {
 
   // `msg`: {type: "solve", t, theta0, settings, max_iter} with the page's result (`mine`), or
   // {type: "target", t} (the kernel solves; no result of the page's)
-  request(msg, mine) {
+  // `now`: sent before this function returns (when it may go: nothing in flight, no gap), so that
+  // it is ahead of the widget updates the same frame saves; else at the end of this task (several
+  // requests in one task: the newest).
+  request(msg, mine, now = false) {
     // `gen` counts the kernel's own target changes (code in a cell): a request made before the
     // latest of them is stale, and the kernel drops it
     this.next = { msg: { ...msg, gen: this.model.get("gen") }, mine };
-    queueMicrotask(() => this.pump());
+    if (now) this.pump();
+    else queueMicrotask(() => this.pump());
   }
 
   // `ms` apart at least from now on (0: as soon as the last one is answered); the pending request
@@ -379,9 +383,12 @@ class ReachView {
       return;
     }
     this.showPageSolve(r, t);
+    // the kernel's request first: the kernel handles its messages in order, and the sliders, the
+    // play widget and the iteration slider that writeResult saves are each one (with two status
+    // messages back); after them, a single move's confirmation waited for all of those
+    if (this.live) this.askKernel(r, t, theta0, s, kind);
     this.writeResult(r, fromStart ? COMPARE_MODE_NOTE : "");
     this.showMessages();
-    if (this.live) this.askKernel(r, t, theta0, s, kind);
   }
 
   showPageSolve(r, t) {
@@ -401,7 +408,7 @@ class ReachView {
   askKernel(r, t, theta0, s, kind) {
     this.link.request({ type: "solve", t, theta0, max_iter: kind === "iterate" ? 1 : s.max_iter,
                         settings: { method: s.method, step: s.step, lam: s.lam, tol: s.tol, max_iter: s.max_iter,
-                                    limits: s.limits, warm_start: s.warm_start } }, r);
+                                    limits: s.limits, warm_start: s.warm_start } }, r, true);
   }
 
   // The readout, the curve and the status line of a solve: at once, or while a drag goes on every
