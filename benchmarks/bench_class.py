@@ -1,11 +1,14 @@
 """Benchmark: a class of N browsers against ``ikteach app`` (the reach page without kernels).
 
-    python benchmarks/bench_class.py [--n 30] [--browsers 1] [--drag-s 10] [--fetches 300] [--asf F --amc F --scale S]
+    python benchmarks/bench_class.py [--n 30] [--browsers 1] [--drag-s 10] [--fetches 300] [--omnibox]
+                                     [--asf F --amc F --scale S]
 
 Starts ``ikteach app`` on a free loopback port, then, in one headless Chromium (Debian's
 ``/usr/bin/chromium``; ``--browsers K`` spreads the contexts over K of them, ``--browsers N`` gives
 each visitor its own browser and GPU process, as students' laptops have), opens ``--n`` browser
-contexts that all load the page at once and measures:
+contexts that all load the page at once (each context is a window of its own in headless Chromium;
+the omnibox popup each window would build as a WebUI page is switched off, ``--omnibox`` keeps it:
+see ``NO_OMNIBOX_POPUP``) and measures:
 
 * **time to the panel** per visitor: from the start of its page's navigation to the panel working
   (marked ready, the view's first frame drawn and the readout's solve shown), noted by the page
@@ -50,6 +53,13 @@ REPO = Path(__file__).resolve().parent.parent
 CHROMIUM = "/usr/bin/chromium"
 ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
         "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage"]
+# Headless Chromium (156 here) opens every browser context's page in a window of its own, and
+# builds each window's omnibox popup as a WebUI page (chrome://omnibox-popup.top-chrome) in a
+# renderer of its own: measured 0.3-0.6 CPU-s a window, more than the reach page's own renderer
+# (0.3 s), for a popup no visitor can open here. A class's tabs in one browser share a window, a
+# class of laptops has one each: without these features the benchmark measures the page, not N
+# omnibox popups. (``--omnibox`` keeps Chromium's default, to compare.)
+NO_OMNIBOX_POPUP = "--disable-features=WebUIOmniboxPopup,WebUIOmniboxAimPopup,WebUIOmniboxFullPopup"
 ASSETS = ["", "state.json", "static/widgets.js", "static/app.css", "static/ik.js", "static/reach_view.bundle.js",
           "static/reach_view.css"]
 
@@ -226,12 +236,13 @@ def ball(page: Any) -> tuple[float, float]:
     return float(p["x"]), float(p["y"])
 
 
-def visitors(url: str, n: int, drag_s: float, browsers: int = 1, drag: bool = True) -> dict[str, Any]:
+def visitors(url: str, n: int, drag_s: float, browsers: int = 1, drag: bool = True,
+             args: list[str] = ARGS) -> dict[str, Any]:
     from playwright.sync_api import sync_playwright
 
     out: dict[str, Any] = {}
     with sync_playwright() as pw:
-        launched = [pw.chromium.launch(executable_path=CHROMIUM, headless=True, args=ARGS) for _ in range(browsers)]
+        launched = [pw.chromium.launch(executable_path=CHROMIUM, headless=True, args=args) for _ in range(browsers)]
         contexts = [launched[k % browsers].new_context(viewport={"width": 1100, "height": 900}) for k in range(n)]
         for c in contexts:
             c.add_init_script(READY)
@@ -287,6 +298,8 @@ def main() -> None:
                          "as a class of students has, each with its own GPU process)")
     ap.add_argument("--no-floor", action="store_true",
                     help="skip the floor: the same visitors loading a page that draws one WebGL triangle")
+    ap.add_argument("--omnibox", action="store_true",
+                    help="keep headless Chromium's omnibox popup, a WebUI page per context (see NO_OMNIBOX_POPUP)")
     ap.add_argument("--asf")
     ap.add_argument("--amc")
     ap.add_argument("--scale")
@@ -304,7 +317,9 @@ def main() -> None:
         ok, secs = fetches(url, n_fetch)
         print(f"{n_fetch} concurrent fetches of the page and its assets: {ok} served with the right bytes "
               f"in {secs:.2f} s")
-        r = visitors(url, n, a.drag_s, max(1, min(a.browsers, n)))
+        args = ARGS if a.omnibox else [*ARGS, NO_OMNIBOX_POPUP]
+        print("Chromium's omnibox popup (a WebUI page per context): " + ("kept" if a.omnibox else "switched off"))
+        r = visitors(url, n, a.drag_s, max(1, min(a.browsers, n)), args=args)
         p = r["panel_s"]
         print(f"{n} visitors at once in {max(1, min(a.browsers, n))} browser(s): panel for {len(p)} "
               f"(missing {r['panel_missing']}); time to panel median "
@@ -318,7 +333,7 @@ def main() -> None:
               f"{pct(ro, 0.9):.1f} ms")
         if not a.no_floor:
             srv, floor_url = floor_server()
-            fl = visitors(floor_url, n, 0.0, max(1, min(a.browsers, n)), drag=False)["panel_s"]
+            fl = visitors(floor_url, n, 0.0, max(1, min(a.browsers, n)), drag=False, args=args)["panel_s"]
             srv.shutdown()
             print(f"the floor (a page drawing one WebGL triangle: one context, one program, one frame) for the "
                   f"same {n} visitors: time to its frame median {statistics.median(fl):.2f} s, p90 "

@@ -50,6 +50,10 @@ CHROMIUM_ARGS = [
     "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
     "--disable-background-networking", "--disable-component-update", "--disable-sync",
     "--disable-dev-shm-usage",
+    # headless Chromium opens every context's page in a window of its own and builds each window's
+    # omnibox popup as a WebUI page in a renderer of its own (0.3-0.6 CPU-s a context on this
+    # machine): no test opens it (benchmarks/bench_class.py, NO_OMNIBOX_POPUP)
+    "--disable-features=WebUIOmniboxPopup,WebUIOmniboxAimPopup,WebUIOmniboxFullPopup",
 ]
 LOCAL_HOSTS = {"127.0.0.1", "localhost", "[::1]", "::1"}
 
