@@ -133,7 +133,10 @@ def run_ikjs(model: dict, problems: list[dict], repeat: int = 5) -> dict | None:
     if node is None:
         print("  node not found: ik.js not measured")
         return None
-    doc = json.dumps({"ik": str(IK_JS), "model": model, "problems": problems, "repeat": repeat, "warmup": 3})
+    # the warm-up: at least 2,000 solves (V8 optimises a function after enough calls; 3 passes over
+    # --quick's 40 targets left part of ik.js unoptimised, and measured it at 0.25 ms a solve, not 0.05)
+    warmup = max(3, math.ceil(2000 / max(1, len(problems))))
+    doc = json.dumps({"ik": str(IK_JS), "model": model, "problems": problems, "repeat": repeat, "warmup": warmup})
     out = subprocess.run([node, str(NODE_RUNNER)], input=doc, capture_output=True, text=True, check=True,
                          timeout=1200)
     return json.loads(out.stdout)
