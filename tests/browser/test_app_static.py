@@ -181,3 +181,19 @@ def test_a_page_asks_the_gpu_for_one_context_two_programs_and_one_frame(static_a
         assert got["frames"] == 1, got
     finally:
         ctx.close()
+
+
+def test_both_play_controls_step_through_the_iterations(static_app: Server, page: Any) -> None:
+    """*play* (the button: the last solve from its first iteration) and the play widget's own ▶
+    each step the view through the iterations of the last solve, with no kernel to send the clip
+    (the ▶ alone moved the iteration slider and drew nothing; *play* drew one frame and stopped)."""
+    page.goto(static_app.url, wait_until="commit", timeout=120_000)
+    page.wait_for_selector(READY, timeout=120_000)
+    V.wait_for_view(page, 60)
+    page.locator(C.METHOD_SELECT).first.select_option(label="transpose")  # (from the start pose: many)
+    V.wait(lambda: int(C.read_readout(page).get("iterations", "0")) > 10, 10, "a solve of many iterations")
+    V.check_play_steps(page, page.get_by_label("play the iterations").first.click, "the play widget's ▶")
+    page.get_by_label("pause").first.click()
+    V.check_play_steps(page, page.get_by_role("button", name="play", exact=True).first.click, "the play button")
+    assert page.get_by_label("pause").first.is_visible(), "the play widget does not say it is playing"
+    assert page.log.page_errors == []

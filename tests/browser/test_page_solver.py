@@ -158,6 +158,18 @@ def test_the_iteration_index_draws_only_a_clip(pages: Any, page: Any) -> None:
     assert page.log.page_errors == []
 
 
+def test_the_play_widget_alone_steps_through_the_iterations(pages: Any, page: Any) -> None:
+    """The play widget's own ▶, with no *play* press before: the page makes the last solve's clip
+    when it starts (no kernel sends one), so the view steps through the iterations."""
+    url, _panel = pages
+    open_page(page, url + "course/")
+    page.locator(".widget-checkbox:has-text('warm start') input").first.uncheck()
+    page.locator(C.METHOD_SELECT).first.select_option(label="transpose")  # (from the start pose: many)
+    V.wait(lambda: int(C.read_readout(page).get("iterations", "0")) > 10, 10, "a solve of many iterations")
+    V.check_play_steps(page, page.get_by_label("play the iterations").first.click, "the play widget's ▶")
+    assert page.log.page_errors == []
+
+
 def test_every_control_changes_the_pose_or_the_readout(pages: Any, page: Any, shoot: Any) -> None:
     url, _panel = pages
     view = open_page(page, url + "course/")

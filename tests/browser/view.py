@@ -222,3 +222,20 @@ DRIVE = """async (e) => {
   out.cur = e.__ikteach.st.cur.slice();
   return out;
 }"""
+
+
+def check_play_steps(page: Any, click: Any, what: str, frames: int = 5) -> None:
+    """``click()`` starts a replay of the last solve: the view draws ``frames`` poses or more (its
+    ``ikteach-rendered`` events) and its pixels change."""
+    view = page.locator(VIEW).first
+    view.evaluate("""(e) => {
+      e.__played = 0;
+      if (!e.__playWatch) {
+        e.__playWatch = true;
+        e.addEventListener('ikteach-rendered', (ev) => { if (ev.detail.why === 'pose') e.__played += 1; });
+      }
+    }""")
+    px = pixels(page)
+    click()
+    wait(lambda: view.evaluate("e => e.__played") >= frames, 10, f"{what}: {frames} iterations drawn")
+    assert pixels(page) != px, f"{what}: the view did not change"

@@ -188,18 +188,23 @@ const VIEWS = {
     b.className = "ikw-button";
     let timer = null;
     const label = () => { b.textContent = timer ? "❚❚ pause" : "▶ play"; b.setAttribute("aria-label", timer ? "pause" : "play the iterations"); };
-    const stop = () => { clearInterval(timer); timer = null; label(); };
-    b.addEventListener("click", () => {
-      if (timer) { stop(); return; }
+    const halt = () => { clearInterval(timer); timer = null; label(); };
+    const run = () => {
+      if (timer) return;
       if (m.get("value") >= m.get("max")) m.set("value", m.get("min"), { updated_view: true });
       timer = setInterval(() => {
         const v = m.get("value") + (m.get("step") || 1);
-        if (v > m.get("max")) { stop(); return; }
+        if (v > m.get("max")) { m.set("playing", false, { updated_view: true }); return; }
         m.set("value", v, { updated_view: true });
       }, m.get("interval") || 100);
       label();
-    });
+    };
+    // `playing` runs the timer, as in ipywidgets' Play: a click toggles it, and so does the reach
+    // view (its *play* button makes the clip and sets it)
+    m.on("change:playing", () => (m.get("playing") ? run() : halt()));
+    b.addEventListener("click", () => m.set("playing", !timer, { updated_view: true }));
     label();
+    if (m.get("playing")) run();
     return b;
   },
 };

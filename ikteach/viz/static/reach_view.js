@@ -493,7 +493,7 @@ class ReachView {
     const named = this.model.get("controls") || {};
     for (const [name, ref] of Object.entries(named)) this.ctl[name] = await get(ref);
     this.listenSettings();
-    if (!this.live && this.solver) this.takeButtons();
+    if (!this.live && this.solver) { this.takeButtons(); this.watchPlayer(); }
   }
 
   listenSlider(k, m) {
@@ -550,9 +550,30 @@ class ReachView {
     this.status.textContent = "reset to the start pose (in this page)";
   }
 
+  // *play*: the last solve's clip, from its first iteration
   play() {
-    const r = this.st.result, ctl = this.ctl, clip = this.clip;
-    if (!r) { this.setWidget("readout", "value", readoutHtml([], "nothing to play yet: solve first")); return; }
+    const ctl = this.ctl;
+    if (!this.st.result) { this.setWidget("readout", "value", readoutHtml([], "nothing to play yet: solve first")); return; }
+    this.makeClip(this.st.result);
+    if (ctl.frame) ctl.frame.set("value", 0);
+    if (ctl.player) { ctl.player.set("value", 0); ctl.player.set("playing", true); }
+  }
+
+  // the play widget's own ▶ (no kernel to send the clip): the clip of the last solve is made when
+  // it starts, unless *play* made it (a new solve drops it: showPageSolve)
+  watchPlayer() {
+    const player = this.ctl.player;
+    if (!player) return;
+    player.on("change:playing", (m, playing) => {
+      if (!playing || this.clip.frames || !this.st.result) return;
+      this.makeClip(this.st.result);
+      this.onPose();  // (the frame the index is at)
+    });
+  }
+
+  // the joint points of every iteration of solve `r`, which the frame index shows
+  makeClip(r) {
+    const clip = this.clip;
     const poses = this.solver.clip(r);
     const stride = 3 * (this.model.get("segs").length + 1);
     const f = new Float32Array(poses.length * stride);
@@ -562,8 +583,6 @@ class ReachView {
     clip.count = poses.length;
     clip.targets = null;
     clip.page = true;
-    if (ctl.frame) ctl.frame.set("value", 0);
-    if (ctl.player) { ctl.player.set("value", 0); ctl.player.set("playing", true); }
   }
 
   // -- a target move: the slider, the dragged ball, an arrow key
