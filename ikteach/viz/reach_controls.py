@@ -147,7 +147,8 @@ def layout(c: Controls, view: W.DOMWidget) -> W.Box:
     """View and readout side by side (stacked on a phone), then the controls, then the buttons."""
     view.layout.flex = "1 1 320px"
     view.layout.min_width = "0"
-    view.layout.max_width = "100%" if not c.browser else "480px"
+    # (the browser view: its canvas and the canvas's 1-px frame)
+    view.layout.max_width = "100%" if not c.browser else f"{int(getattr(view, 'width', 480)) + 2}px"
     right = _column([c.error_curve, c.readout, c.message], "280px")
     right.layout.max_width = "360px"
     toggles = [c.warm, c.limits] + ([c.jac, c.ell] if c.browser else [])

@@ -148,7 +148,9 @@ def check_orbit_stays_in_browser(page: Any, frames: Frames, settle_ms: int) -> N
 
 
 def cut_or_hidden(page: Any, root: str) -> list[str]:
-    """Texts in ``root`` that are cut (text wider than its box) or stick out of the window."""
+    """Texts in ``root`` that are cut (text wider than its box) or stick out of the window, and a
+    skeleton view whose frame sticks out of the view's box or whose canvas sticks out of the frame
+    (cut by it: the frame hides what overflows)."""
     return list(page.evaluate(
         """(root) => {
           const out = [], W = document.documentElement.clientWidth;
@@ -164,6 +166,15 @@ def cut_or_hidden(page: Any, root: str) -> list[str]:
             if (r.right > W + 1 || r.left < -1) {
               out.push('outside the window: ' + name + ' ' + Math.round(r.left) + '..' + Math.round(r.right));
             }
+          }
+          for (const v of document.querySelectorAll(root + ' .ikteach-view')) {
+            const frame = v.querySelector('.ikteach-view-canvas'), canvas = v.querySelector('canvas');
+            if (!frame || !canvas) { continue; }
+            const rv = v.getBoundingClientRect(), rf = frame.getBoundingClientRect();
+            const rc = canvas.getBoundingClientRect(), st = getComputedStyle(frame);
+            const inner = rf.right - parseFloat(st.borderRightWidth);
+            if (rf.right > rv.right + 0.5) out.push('the frame of the view sticks out of its box by ' + (rf.right - rv.right) + ' px');
+            if (rc.right > inner + 0.5) out.push('the canvas of the view sticks out of its frame by ' + (rc.right - inner) + ' px');
           }
           return out;
         }""", root))

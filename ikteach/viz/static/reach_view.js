@@ -728,12 +728,14 @@ class ReachView {
     return { x: r.left + (v.x + 1) / 2 * r.width, y: r.top + (1 - v.y) / 2 * r.height };
   }
 
-  // the canvas follows the width of the cell (at most the view's own width)
+  // the canvas follows the width of the cell (at most the view's own width): the width inside the
+  // frame (its 1-px border is part of the view's box), so that the frame fits the box and the
+  // canvas the frame
   fitWidth() {
     const width = this.model.get("width");
     this.ro = new ResizeObserver((entries) => this.scene.resize(Math.min(entries[0].contentRect.width, width)));
-    this.ro.observe(this.root);
-    this.scene.resize(Math.min(this.root.clientWidth || width, width));
+    this.ro.observe(this.host);
+    this.scene.resize(Math.min(this.host.clientWidth || width, width));
   }
 
   start() {
