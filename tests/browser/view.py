@@ -173,8 +173,12 @@ def cut_or_hidden(page: Any, root: str) -> list[str]:
             const rv = v.getBoundingClientRect(), rf = frame.getBoundingClientRect();
             const rc = canvas.getBoundingClientRect(), st = getComputedStyle(frame);
             const inner = rf.right - parseFloat(st.borderRightWidth);
-            if (rf.right > rv.right + 0.5) out.push('the frame of the view sticks out of its box by ' + (rf.right - rv.right) + ' px');
-            if (rc.right > inner + 0.5) out.push('the canvas of the view sticks out of its frame by ' + (rc.right - inner) + ' px');
+            if (rf.right > rv.right + 0.5) {
+              out.push('the frame of the view sticks out of its box by ' + (rf.right - rv.right) + ' px');
+            }
+            if (rc.right > inner + 0.5) {
+              out.push('the canvas of the view sticks out of its frame by ' + (rc.right - inner) + ' px');
+            }
           }
           return out;
         }""", root))
