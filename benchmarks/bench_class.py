@@ -8,7 +8,7 @@ Starts ``ikteach app`` on a free loopback port, then, in one headless Chromium (
 each visitor its own browser and GPU process, as students' laptops have), opens ``--n`` browser
 contexts that all load the page at once (each context is a window of its own in headless Chromium;
 the omnibox popup each window would build as a WebUI page is switched off, ``--omnibox`` keeps it:
-see ``NO_OMNIBOX_POPUP``) and measures:
+see ``tests/browser/chromium.py``) and measures:
 
 * **time to the panel** per visitor: from the start of its page's navigation to the panel working
   (marked ready, the view's first frame drawn and the readout's solve shown), noted by the page
@@ -51,15 +51,10 @@ from typing import Any
 
 REPO = Path(__file__).resolve().parent.parent
 CHROMIUM = "/usr/bin/chromium"
-ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
-        "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage"]
-# Headless Chromium (156 here) opens every browser context's page in a window of its own, and
-# builds each window's omnibox popup as a WebUI page (chrome://omnibox-popup.top-chrome) in a
-# renderer of its own: measured 0.3-0.6 CPU-s a window, more than the reach page's own renderer
-# (0.3 s), for a popup no visitor can open here. A class's tabs in one browser share a window, a
-# class of laptops has one each: without these features the benchmark measures the page, not N
-# omnibox popups. (``--omnibox`` keeps Chromium's default, to compare.)
-NO_OMNIBOX_POPUP = "--disable-features=WebUIOmniboxPopup,WebUIOmniboxAimPopup,WebUIOmniboxFullPopup"
+sys.path.insert(0, str(REPO))
+from tests.browser.chromium import BASE_ARGS as ARGS  # noqa: E402  (one list of flags: see there)
+from tests.browser.chromium import NO_OMNIBOX_POPUP  # noqa: E402
+
 ASSETS = ["", "state.json", "static/widgets.js", "static/app.css", "static/ik.js", "static/reach_view.bundle.js",
           "static/reach_view.css"]
 
@@ -299,7 +294,8 @@ def main() -> None:
     ap.add_argument("--no-floor", action="store_true",
                     help="skip the floor: the same visitors loading a page that draws one WebGL triangle")
     ap.add_argument("--omnibox", action="store_true",
-                    help="keep headless Chromium's omnibox popup, a WebUI page per context (see NO_OMNIBOX_POPUP)")
+                    help="keep headless Chromium's omnibox popup, a WebUI page per context "
+                         "(see tests/browser/chromium.py)")
     ap.add_argument("--asf")
     ap.add_argument("--amc")
     ap.add_argument("--scale")

@@ -52,10 +52,7 @@ from typing import Any
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 DEFAULT_DATA = (REPO / ".." / "shared" / "data").resolve()
-ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
-        "--disable-component-update", "--disable-sync", "--disable-dev-shm-usage",
-        # (each context's window would build its omnibox popup, a WebUI page: bench_class.NO_OMNIBOX_POPUP)
-        "--disable-features=WebUIOmniboxPopup,WebUIOmniboxAimPopup,WebUIOmniboxFullPopup"]
+from tests.browser.chromium import CHROMIUM_ARGS as ARGS  # noqa: E402  (one list of flags: see there)
 
 CELL = """import ikteach
 cs = ikteach.course_setup()

@@ -37,6 +37,7 @@ from urllib.parse import urlparse
 import docs_build
 import pytest
 
+from .chromium import CHROMIUM_ARGS
 from .contract import IKTEACH_ENV, INTERACTIVE_NOTEBOOK
 
 REPO = Path(__file__).resolve().parents[2]
@@ -46,15 +47,6 @@ CHROMIUM = Path(os.environ.get("IKTEACH_CHROMIUM", "/usr/bin/chromium"))
 SCREENSHOTS = Path(os.environ.get("IKTEACH_SCREENSHOTS", Path(__file__).resolve().parent / "screenshots"))
 REQUIRE = os.environ.get("IKTEACH_REQUIRE_BROWSER", "") not in ("", "0")
 
-CHROMIUM_ARGS = [
-    "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-    "--disable-background-networking", "--disable-component-update", "--disable-sync",
-    "--disable-dev-shm-usage",
-    # headless Chromium opens every context's page in a window of its own and builds each window's
-    # omnibox popup as a WebUI page in a renderer of its own (0.3-0.6 CPU-s a context on this
-    # machine): no test opens it (benchmarks/bench_class.py, NO_OMNIBOX_POPUP)
-    "--disable-features=WebUIOmniboxPopup,WebUIOmniboxAimPopup,WebUIOmniboxFullPopup",
-]
 LOCAL_HOSTS = {"127.0.0.1", "localhost", "[::1]", "::1"}
 
 
